@@ -56,6 +56,8 @@ bool declare_core_keys() {
     S.add({.path = p + ".pressure", .type = KeyType::real, .unit = "Pa", .help = "pressure_outlet: gauge pressure", .default_toml = "0.0", .range = Range::any(), .section = "boundary"});
   }
 
+  S.add({.path = "physics.gravity", .type = KeyType::real_array, .unit = "m/s^2", .help = "gravitational acceleration vector (acts where the effect gravity is named)", .default_toml = "[0.0, 0.0, -9.81]", .array_length = 3, .section = "physics"});
+
   S.add({.path = "time.end", .type = KeyType::real, .unit = "s", .help = "simulated end time", .default_toml = "1.0", .range = pos});
   S.add({.path = "time.dt_gas", .type = KeyType::real, .unit = "s", .help = "gas (CFD) time step (paper: 2e-4)", .default_toml = "2.0e-4", .range = pos});
   S.add({.path = "time.dt_dem", .type = KeyType::real, .unit = "s", .help = "particle (DEM) time step (paper: 1e-5); must divide dt_gas", .default_toml = "1.0e-5", .range = pos});

@@ -15,10 +15,8 @@ DemParameters dem_parameters_from_scene(const Scene& scene) {
   DemParameters p;
   p.model = contact_model_from_name(scene.string("contact.model"));
   p.characteristic_velocity = scene.real("contact.characteristic_velocity");
-  if (SceneSchema::instance().find("physics.gravity")) {
-    const auto g = scene.reals("physics.gravity");
-    p.gravity = {g.at(0), g.at(1), g.at(2)};
-  }
+  const auto g = scene.reals("physics.gravity");
+  p.gravity = {g.at(0), g.at(1), g.at(2)};
   p.dt = scene.real("time.dt_dem");
   p.allow_unstable_dt = scene.boolean("time.allow_unstable_dt");
   p.skin = scene.real("dem.skin");
@@ -52,7 +50,10 @@ DemParameters dem_parameters_from_scene(const Scene& scene) {
 }
 
 DemSystem build_dem_system(const Scene& scene, ParticleSet particles) {
-  DemParameters p = dem_parameters_from_scene(scene);
+  return build_dem_system(scene, std::move(particles), dem_parameters_from_scene(scene));
+}
+
+DemSystem build_dem_system(const Scene& scene, ParticleSet particles, DemParameters p) {
   const bool allow = p.allow_unstable_dt;
   p.allow_unstable_dt = true;  // checked below, with the scene's file and line in the message
   DemSystem sys(std::move(particles), p);

@@ -7,7 +7,7 @@
 //   domain.size [m] (the box [0, Lx] x [0, Ly] x [0, Lz]), dem.box_walls (which faces are walls),
 //   dem.planes.NAME.point [m] / dem.planes.NAME.normal (extra plane walls)
 //   dem.skin [m], dem.sort_interval, time.dt_dem [s], time.allow_unstable_dt
-//   physics.gravity [m/s^2] if some linked component declares it, else (0, 0, -9.81)
+//   physics.gravity [m/s^2] (declared in lib/core)
 // Every particle class (classes.NAME, in the sorted order of scene.children("classes")) gets the
 // particles.* material; class index k is the k-th class name.
 #pragma once
@@ -31,5 +31,8 @@ std::vector<std::string> dem_class_names(const Scene& scene);
 /// Refuses (StabilityError, exit code 2) a time step above 0.2 t_Rayleigh unless
 /// time.allow_unstable_dt = true.
 DemSystem build_dem_system(const Scene& scene, ParticleSet particles);
+/// The same with parameters the caller has adjusted (effects: contacts, rotation, gravity); the
+/// time-step message still names the scene file and time.dt_dem.
+DemSystem build_dem_system(const Scene& scene, ParticleSet particles, DemParameters parameters);
 
 }  // namespace hotbed::dem

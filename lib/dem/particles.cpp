@@ -10,7 +10,8 @@ namespace hotbed::dem {
 
 void ParticleSet::reserve(std::size_t n) {
   position.reserve(n); velocity.reserve(n); angular_velocity.reserve(n);
-  force.reserve(n); torque.reserve(n);
+  force.reserve(n); torque.reserve(n); external_force.reserve(n);
+  for (auto& a : extra_) a.reserve(n);
   diameter.reserve(n); mass.reserve(n); inertia.reserve(n);
   temperature.reserve(n); heat_production.reserve(n);
   class_index.reserve(n); flags.reserve(n); id.reserve(n);
@@ -18,7 +19,8 @@ void ParticleSet::reserve(std::size_t n) {
 
 void ParticleSet::clear() {
   position.clear(); velocity.clear(); angular_velocity.clear();
-  force.clear(); torque.clear();
+  force.clear(); torque.clear(); external_force.clear();
+  for (auto& a : extra_) a.clear();
   diameter.clear(); mass.clear(); inertia.clear();
   temperature.clear(); heat_production.clear();
   class_index.clear(); flags.clear(); id.clear();
@@ -43,6 +45,8 @@ std::size_t ParticleSet::add(const Vec3& x, double d, double rho, std::int32_t c
   angular_velocity.push_back({});
   force.push_back({});
   torque.push_back({});
+  external_force.push_back({});
+  for (auto& a : extra_) a.push_back(0.0);
   diameter.push_back(d);
   mass.push_back(m);
   inertia.push_back(0.1 * m * d * d);
@@ -82,16 +86,38 @@ void ParticleSet::permute(const std::vector<std::size_t>& order) {
     seen[k] = 1;
   }
   apply(position, order); apply(velocity, order); apply(angular_velocity, order);
-  apply(force, order); apply(torque, order);
+  apply(force, order); apply(torque, order); apply(external_force, order);
+  for (auto& a : extra_) apply(a, order);
   apply(diameter, order); apply(mass, order); apply(inertia, order);
   apply(temperature, order); apply(heat_production, order);
   apply(class_index, order); apply(flags, order); apply(id, order);
 }
 
+std::size_t ParticleSet::add_array(const std::string& name, double value) {
+  HOTBED_VERIFY(!has_array(name), "particle array '" << name << "' added twice");
+  extra_names_.push_back(name);
+  extra_.emplace_back(size(), value);
+  return extra_.size() - 1;
+}
+
+bool ParticleSet::has_array(const std::string& name) const {
+  for (const auto& n : extra_names_)
+    if (n == name) return true;
+  return false;
+}
+
+std::size_t ParticleSet::array_index(const std::string& name) const {
+  for (std::size_t k = 0; k < extra_names_.size(); ++k)
+    if (extra_names_[k] == name) return k;
+  HOTBED_VERIFY(false, "no particle array named '" << name << "'");
+  return 0;
+}
+
 void ParticleSet::check_consistent() const {
   const std::size_t n = size();
+  for (const auto& a : extra_) HOTBED_VERIFY(a.size() == n, "ParticleSet extra array of wrong length");
   HOTBED_VERIFY(velocity.size() == n && angular_velocity.size() == n && force.size() == n &&
-                    torque.size() == n && diameter.size() == n && mass.size() == n &&
+                    torque.size() == n && external_force.size() == n && diameter.size() == n && mass.size() == n &&
                     inertia.size() == n && temperature.size() == n && heat_production.size() == n &&
                     class_index.size() == n && flags.size() == n && id.size() == n,
                 "ParticleSet arrays differ in length");

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lib/dem/vec3.h"
@@ -31,6 +32,9 @@ class ParticleSet {
   std::vector<Vec3> angular_velocity;  ///< [rad/s]
   std::vector<Vec3> force;             ///< total force on the particle in the current step [N] (gravity excluded: it is applied as an acceleration)
   std::vector<Vec3> torque;            ///< total torque about the centre in the current step [N m]
+  /// Force from outside the DEM (drag, pressure gradient: the coupling) [N]. Held constant over
+  /// DEM steps until changed and applied in both half kicks, like gravity; not part of `force`.
+  std::vector<Vec3> external_force;
   std::vector<double> diameter;        ///< [m]
   std::vector<double> mass;            ///< [kg]
   std::vector<double> inertia;         ///< moment of inertia about the centre [kg m^2] (solid sphere: m d^2 / 10)
@@ -39,6 +43,16 @@ class ParticleSet {
   std::vector<std::int32_t> class_index;  ///< particle class (index into the material / class tables), >= 0
   std::vector<std::uint32_t> flags;    ///< ParticleFlag bits
   std::vector<std::int64_t> id;        ///< stable identifier, unique; survives sorting
+
+  /// Per-particle arrays added by other components (e.g. a coupling's bookkeeping), by name. They
+  /// move with every sort, insertion and removal like the arrays above (LAMMPS grow/copy_arrays),
+  /// so nothing outside needs to keep data by particle index.
+  std::size_t add_array(const std::string& name, double value = 0.0);
+  /// Index of a named array (throws hotbed::Error if absent); has_array to test.
+  std::size_t array_index(const std::string& name) const;
+  bool has_array(const std::string& name) const;
+  std::vector<double>& array(std::size_t k) { return extra_[k]; }
+  const std::vector<double>& array(std::size_t k) const { return extra_[k]; }
 
   std::size_t size() const { return position.size(); }
   bool empty() const { return position.empty(); }
@@ -69,6 +83,8 @@ class ParticleSet {
 
  private:
   std::int64_t next_id_ = 0;
+  std::vector<std::string> extra_names_;
+  std::vector<std::vector<double>> extra_;
 };
 
 }  // namespace hotbed::dem

@@ -71,6 +71,7 @@ Json Diagnostics::to_json() const {
   j["max_speed_m_per_s"] = max_speed;
   j["bed_height_m"] = bed_height;
   j["neighbour_builds"] = neighbour_builds;
+  j["contact_evaluations"] = contact_evaluations;
   j["sorts"] = sorts;
   return j;
 }
@@ -103,6 +104,8 @@ class DemEngine {
   std::vector<Vec3> wall_shear;                   // dense: [w * n + i]
 
   bool lists_valid = false, forces_valid = false;
+  bool external = false;      // integrate ps.external_force
+  long contact_evals = 0;
   bool have_history = false;  // the list slots (and their history) belong to the current particle order
   long builds = 0, sorts = 0, last_sort_step = std::numeric_limits<long>::min() / 2;
   long contacts_pp = 0, contacts_w = 0;
@@ -119,7 +122,8 @@ class DemEngine {
   template <class Law> void wall_forces(const Law& law);
   template <class Law> void energies(const Law& law, Diagnostics& d) const;
   void step();
-  void finish_kick();
+  template <bool kExternal, bool kRotation> void kick_drift();
+  template <bool kExternal, bool kRotation> void finish_kick();
 };
 
 DemEngine::DemEngine(ParticleSet p, DemParameters parameters) : ps(std::move(p)), par(std::move(parameters)) {
@@ -449,9 +453,15 @@ void DemEngine::wall_forces(const Law& law) {
 }
 
 void DemEngine::compute_forces() {
-  if (!lists_valid) build_lists();
   std::fill(ps.force.begin(), ps.force.end(), Vec3{});
   std::fill(ps.torque.begin(), ps.torque.end(), Vec3{});
+  if (!par.contacts) {  // effect `contacts` not named: no neighbour search, no contact forces
+    for (auto& hook : hooks) hook(ps, time);
+    forces_valid = true;
+    return;
+  }
+  if (!lists_valid) build_lists();
+  ++contact_evals;
   if (par.model == ContactModel::hertz_mindlin) {
     const HertzLaw law;
     if (nclass == 1) pair_forces<HertzLaw, true>(law);
@@ -469,6 +479,27 @@ void DemEngine::compute_forces() {
 
 void DemEngine::step() {
   if (!forces_valid) compute_forces();
+  // The four integrators differ only in which terms they carry (an external force, rotation):
+  // instantiated separately so that the DEM alone runs exactly the arithmetic it always did.
+  if (external) {
+    if (par.rotation) kick_drift<true, true>(); else kick_drift<true, false>();
+  } else {
+    if (par.rotation) kick_drift<false, true>(); else kick_drift<false, false>();
+  }
+  time += par.dt;
+  ++steps;
+  const double half_skin = 0.5 * par.skin;
+  if (par.contacts && max_disp2 > half_skin * half_skin) lists_valid = false;
+  compute_forces();  // may rebuild the lists and reorder the particles: fetch the arrays again
+  if (external) {
+    if (par.rotation) finish_kick<true, true>(); else finish_kick<true, false>();
+  } else {
+    if (par.rotation) finish_kick<false, true>(); else finish_kick<false, false>();
+  }
+}
+
+template <bool kExternal, bool kRotation>
+void DemEngine::kick_drift() {
   const std::size_t n = ps.size();
   const double dt = par.dt, hdt = 0.5 * dt;
   const Vec3 g = par.gravity;
@@ -476,26 +507,24 @@ void DemEngine::step() {
   Vec3* __restrict v = ps.velocity.data();
   Vec3* __restrict w = ps.angular_velocity.data();
   const Vec3* __restrict f = ps.force.data();
+  const Vec3* __restrict fe = ps.external_force.data();
   const Vec3* __restrict t = ps.torque.data();
   const Vec3* __restrict xb = x_build.data();
+  const bool track = par.contacts && !x_build.empty();
   const std::uint32_t* __restrict flags = ps.flags.data();
   double md2 = max_disp2;
   for (std::size_t i = 0; i < n; ++i) {
     if (flags[i] & kFrozen) continue;
-    v[i] += hdt * (inv_mass[i] * f[i] + g);
-    w[i] += (hdt * inv_inertia[i]) * t[i];
+    if constexpr (kExternal) v[i] += hdt * (inv_mass[i] * (f[i] + fe[i]) + g);
+    else v[i] += hdt * (inv_mass[i] * f[i] + g);
+    if constexpr (kRotation) w[i] += (hdt * inv_inertia[i]) * t[i];
     x[i] += dt * v[i];
-    md2 = std::max(md2, norm2(x[i] - xb[i]));
+    if (track) md2 = std::max(md2, norm2(x[i] - xb[i]));
   }
   max_disp2 = md2;
-  time += dt;
-  ++steps;
-  const double half_skin = 0.5 * par.skin;
-  if (max_disp2 > half_skin * half_skin) lists_valid = false;
-  compute_forces();  // may rebuild the lists and reorder the particles: fetch the arrays again
-  finish_kick();
 }
 
+template <bool kExternal, bool kRotation>
 void DemEngine::finish_kick() {
   const std::size_t n = ps.size();
   const double hdt = 0.5 * par.dt;
@@ -503,14 +532,16 @@ void DemEngine::finish_kick() {
   Vec3* __restrict v = ps.velocity.data();
   Vec3* __restrict w = ps.angular_velocity.data();
   const Vec3* __restrict f = ps.force.data();
+  const Vec3* __restrict fe = ps.external_force.data();
   const Vec3* __restrict t = ps.torque.data();
   const std::uint32_t* __restrict flags = ps.flags.data();
   const double* __restrict im = inv_mass.data();
   const double* __restrict iI = inv_inertia.data();
   for (std::size_t i = 0; i < n; ++i) {
     if (flags[i] & kFrozen) continue;
-    v[i] += hdt * (im[i] * f[i] + g);
-    w[i] += (hdt * iI[i]) * t[i];
+    if constexpr (kExternal) v[i] += hdt * (im[i] * (f[i] + fe[i]) + g);
+    else v[i] += hdt * (im[i] * f[i] + g);
+    if constexpr (kRotation) w[i] += (hdt * iI[i]) * t[i];
   }
 }
 
@@ -587,10 +618,9 @@ void DemSystem::advance(long n) {
 double DemSystem::time() const { return engine_->time; }
 long DemSystem::step_count() const { return engine_->steps; }
 const ParticleSet& DemSystem::particles() const { return engine_->ps; }
-ParticleSet& DemSystem::mutable_particles() {
-  engine_->forces_valid = false;
-  return engine_->ps;
-}
+ParticleSet& DemSystem::mutable_particles() { return engine_->ps; }
+
+void DemSystem::enable_external_forces(bool on) { engine_->external = on; }
 
 void DemSystem::particles_moved() {
   DemEngine& e = *engine_;
@@ -604,7 +634,7 @@ void DemSystem::particles_moved() {
   e.refresh_derived();
   if (same) e.wall_shear = std::move(ws);
   e.have_history = had;
-  e.build_lists();
+  if (e.par.contacts) e.build_lists();
   e.forces_valid = false;
 }
 
@@ -627,6 +657,7 @@ Diagnostics DemSystem::diagnostics() const {
   else e.energies(LinearLaw{e.par.characteristic_velocity}, d);
   d.coordination = ps.empty() ? 0.0 : 2.0 * static_cast<double>(d.contacts_particle) / static_cast<double>(ps.size());
   d.neighbour_builds = e.builds;
+  d.contact_evaluations = e.contact_evals;
   d.sorts = e.sorts;
   return d;
 }

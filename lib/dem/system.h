@@ -76,6 +76,10 @@ struct DemParameters {
   double skin = 2.0e-4;           ///< Verlet skin [m]: list holds pairs closer than R_i + R_j + skin
   int sort_interval = 1000;       ///< spatially sort particles every this many steps (at the next list rebuild); 0 = never
   bool allow_unstable_dt = false; ///< run even if dt > 0.2 t_Rayleigh (scene: time.allow_unstable_dt)
+  /// Effect `contacts`: false = no neighbour search and no contact forces at all.
+  bool contacts = true;
+  /// Effect `rotation`: false = no angular update (angular velocities stay as they are).
+  bool rotation = true;
   /// Material of each particle class, indexed by ParticleSet::class_index (at least one entry).
   std::vector<Material> class_materials{Material{}};
   Material wall_material{};       ///< material of every wall
@@ -112,6 +116,7 @@ struct Diagnostics {
   double max_speed = 0.0;              ///< [m/s]
   double bed_height = 0.0;             ///< max over particles of z + R [m]
   long neighbour_builds = 0;           ///< Verlet-list rebuilds so far
+  long contact_evaluations = 0;        ///< contact-force evaluations (one per step with contacts on)
   long sorts = 0;                      ///< spatial sorts so far
   double total_energy() const {
     return kinetic_translational + kinetic_rotational + potential_gravity + elastic_normal;
@@ -150,9 +155,14 @@ class DemSystem {
   double time() const;
   long step_count() const;
   const ParticleSet& particles() const;
-  /// Mutable access (set velocities, temperatures, flags, ...). If positions or diameters are
-  /// changed, call particles_moved() before the next step.
+  /// Mutable access (set velocities, temperatures, external forces, flags, named arrays). It does
+  /// not invalidate anything: the forces of the last step and the contact history stay as they
+  /// are, so reading or writing through it between steps never recomputes contacts. If positions
+  /// or diameters are changed, call particles_moved() before the next step.
   ParticleSet& mutable_particles();
+  /// Switch the use of ParticleSet::external_force in the integrator on (it is off by default,
+  /// so a DEM without a coupling does not pay for it). Values are read at every half kick.
+  void enable_external_forces(bool on = true);
   /// Positions or diameters were changed from outside: rebuild neighbour lists and forces.
   void particles_moved();
 

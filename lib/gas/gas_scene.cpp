@@ -13,19 +13,13 @@ Grid grid_from_scene(const Scene& scene) {
               {size[0], size[1], size[2]});
 }
 
-GasSetup gas_setup_from_scene(const Scene& scene) {
+GasSetup gas_setup_from_scene(const Scene& scene, bool with_gravity) {
   GasSetup s;
   s.grid = grid_from_scene(scene);
   s.properties.density = scene.real("gas.density");
   s.properties.viscosity = scene.real("gas.viscosity");
-  if (SceneSchema::instance().find("physics.gravity")) {
-    const auto g = scene.reals("physics.gravity");
-    s.properties.gravity = {g[0], g[1], g[2]};
-  }
-  if (SceneSchema::instance().find("physics.effects")) {
-    const auto fx = scene.strings("physics.effects");
-    if (std::find(fx.begin(), fx.end(), "gravity") == fx.end()) s.properties.gravity = {0.0, 0.0, 0.0};
-  }
+  const auto g = scene.reals("physics.gravity");
+  s.properties.gravity = with_gravity ? std::array<double, 3>{g[0], g[1], g[2]} : std::array<double, 3>{0.0, 0.0, 0.0};
   const auto u0 = scene.reals("gas.initial_velocity");
   s.initial_velocity = {u0[0], u0[1], u0[2]};
   for (grid::Side side : grid::kSides) {
@@ -60,8 +54,8 @@ GasSetup gas_setup_from_scene(const Scene& scene) {
   return s;
 }
 
-GasSolver build_gas_solver(const Scene& scene) {
-  GasSetup s = gas_setup_from_scene(scene);
+GasSolver build_gas_solver(const Scene& scene, bool with_gravity) {
+  GasSetup s = gas_setup_from_scene(scene, with_gravity);
   GasSolver gas(s.grid, s.properties, s.boundaries, s.options);
   for (int c = 0; c < 3; ++c) gas.velocity()[static_cast<Axis>(c)].fill(s.initial_velocity[c]);
   gas.apply_boundary_conditions(0.0);

@@ -5,8 +5,8 @@
 //   gas.density [kg/m^3], gas.viscosity [Pa s], gas.initial_velocity [m/s] (interstitial)
 //   boundary.<side>.type, boundary.<side>.velocity [m/s] (superficial, into the domain),
 //   boundary.<side>.pressure [Pa] (gauge, total pressure at the outlet)
-//   physics.gravity [m/s^2] if a linked component declares it, else (0, 0, -9.81); zero if the
-//     scene's physics.effects (when declared) does not name "gravity"
+//   physics.gravity [m/s^2] (declared in lib/core); the caller says whether gravity acts (the
+//     effect `gravity` is the simulation's business, not this file's)
 //   gas_solver.* (lib/gas/scene_keys.cpp), time.dt_gas [s], time.allow_unstable_dt
 #pragma once
 
@@ -29,10 +29,10 @@ struct GasSetup {
 };
 /// Throws InputError (via Scene::error) for inconsistent boundaries (periodic on one side only, a
 /// velocity inlet on an axis of one cell, ...).
-GasSetup gas_setup_from_scene(const Scene& scene);
+GasSetup gas_setup_from_scene(const Scene& scene, bool with_gravity = true);
 
 /// A solver with porosity 1, the scene's initial velocity and the boundary conditions applied.
-GasSolver build_gas_solver(const Scene& scene);
+GasSolver build_gas_solver(const Scene& scene, bool with_gravity = true);
 
 /// Refuse time.dt_gas above the gas stability limit for the solver's current state: throws
 /// StabilityError (exit code 2) naming the scene file, the key, the limit and the value, unless

@@ -1,1 +1,1 @@
-hotbed_component(sim DIRS . DEPS core io dem gas thermal)
+hotbed_component(sim DIRS . DEPS core io dem gas thermal coupling closures)

@@ -10,7 +10,7 @@ namespace hotbed::sim {
 Pipeline check_scene(const Scene& scene) {
   Pipeline p = Pipeline::from_scene(scene);
   if (p.particles()) particle_classes(scene);
-  if (p.gas() && p.particles()) {
+  if (p.gas() && p.moving()) {
     const double dt_gas = scene.real("time.dt_gas"), dt_dem = scene.real("time.dt_dem");
     const double ratio = dt_gas / dt_dem;
     if (dt_dem > dt_gas || std::fabs(ratio - std::round(ratio)) > 1e-6 * ratio)
@@ -18,12 +18,6 @@ Pipeline check_scene(const Scene& scene) {
                                            std::to_string(ratio) + ")",
                         "dt_dem = dt_gas / n for a whole number n");
   }
-  const auto size = scene.reals("domain.size");
-  const auto cells = scene.integers("grid.cells");
-  if (p.gas())
-    for (int d = 0; d < 3; ++d)
-      if (size[d] / static_cast<double>(cells[d]) <= 0.0)
-        throw scene.error("grid.cells", "cell size must be positive");
   return p;
 }
 

@@ -1,11 +1,25 @@
 // hotbed — effects: a scene names the physics it needs, and nothing else runs.
 //
-// The catalogue below lists every effect hotbed knows, what each needs, and whether this build
-// can run it. A Pipeline is built from a scene's `physics.effects`: it checks that every effect
-// exists, that what it needs is there (a scene that asks for drag without gas_flow is refused
-// with a message saying what to add), and records why each effect runs (`hotbed run --explain`).
+// An effect is an object registered by name (like a closure, or a LAMMPS fix): it says what it
+// needs (other effects), what it reads and writes, and at which stages of a step it acts. The
+// Simulation calls act(stage) on exactly the effects that declared the stage, in their order();
+// the loop names no effect. Effects that only configure the particle integrator (gravity,
+// contacts, rotation) act inside every DEM sub-step through the DemSystem they configure and
+// declare no stage of their own; `--explain` says so.
+//
+// One outer step (a gas step dt_gas, or one DEM step dt_dem when there is no gas):
+//   map_particles      particle-to-grid weights at the current positions; porosity eps_g
+//   gas_sources        per particle: pressure-gradient force, drag and heat exchange coefficients,
+//                      scattered to the gas (implicit drag beta and v_p on faces, exchange H, T_p, Q)
+//   gas_flow           gas mass and momentum, pressure projection (u_g, p at the new level)
+//   gas_energy         gas energy with implicit exchange (T_g at the new level)
+//   particle_coupling  gas -> particles: drag impulse and pressure force at the new gas level, held
+//                      as constant external forces over the coming DEM sub-steps
+//   particle_energy    particle temperatures (exact exponential relaxation plus heat production)
+//   dem_substeps       n = dt_gas / dt_dem DEM steps: contacts, external forces, gravity, integration
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,37 +31,78 @@ class Scene;
 
 namespace hotbed::sim {
 
-struct EffectInfo {
-  std::string name;
-  std::string description;          ///< what it does, in one line, with its equation
-  std::vector<std::string> needs;   ///< other effects that must also be named
-  std::string reads, writes;        ///< fields and arrays it uses and changes
-  bool available;                   ///< implemented in this build
-  std::string unavailable_reason;   ///< if not available: why and where it will come from
+struct State;
+
+enum class Stage : int {
+  map_particles = 0,
+  gas_sources,
+  gas_flow,
+  gas_energy,
+  particle_coupling,
+  particle_energy,
+  dem_substeps,
+};
+inline constexpr int kStageCount = 7;
+const char* stage_name(Stage s);
+
+class Effect {
+ public:
+  static const char* family() { return "effect"; }
+  virtual ~Effect() = default;
+  virtual std::string name() const = 0;
+  /// What it does, in one line, with its equation.
+  virtual std::string description() const = 0;
+  /// Other effects that must also be named.
+  virtual std::vector<std::string> needs() const { return {}; }
+  virtual std::string reads() const = 0;
+  virtual std::string writes() const = 0;
+  /// The stages at which act() is called (empty: it configures the DEM sub-step, see configures()).
+  virtual std::vector<Stage> stages() const = 0;
+  /// For effects without stages: where they act, for --explain.
+  virtual std::string configures() const { return ""; }
+  /// Position within a stage (lower first); also the catalogue order.
+  virtual int order() const = 0;
+  /// Read this effect's settings and prepare what it owns (called once, after the shared state is
+  /// built and before the first step).
+  virtual void setup(const Scene&, State&) {}
+  virtual void act(Stage, State&) {}
+  /// This effect's part of the run summary (may be null).
+  virtual Json report(const State&) const { return Json(); }
 };
 
-/// Every effect hotbed knows, in pipeline order.
-const std::vector<EffectInfo>& effect_catalogue();
+/// Every registered effect name, in catalogue order.
 std::vector<std::string> effect_names();
-const EffectInfo* find_effect(const std::string& name);
 
 class Pipeline {
  public:
   /// Build from scene key physics.effects; throws InputError (via Scene::error) on unknown
-  /// effects, missing prerequisites or effects this build cannot run.
+  /// effects or missing prerequisites.
   static Pipeline from_scene(const Scene& scene);
+  Pipeline(Pipeline&&) noexcept;
+  Pipeline& operator=(Pipeline&&) noexcept;
+  ~Pipeline();
 
   bool has(const std::string& effect) const;
-  const std::vector<std::string>& effects() const { return effects_; }
-  bool gas() const { return has("gas_flow") || has("gas_energy"); }
-  bool particles() const { return has("particle_motion") || has("particle_energy"); }
+  /// The named effects, in catalogue order.
+  const std::vector<std::string>& effects() const { return names_; }
+  bool gas() const { return has("gas_flow"); }
+  /// Particles exist (some effect acts on or through them).
+  bool particles() const;
+  /// The particles are integrated (particle_motion).
+  bool moving() const { return has("particle_motion"); }
+  /// A particle-to-grid map is needed.
+  bool mapped() const;
+  /// Fresh effect objects for a run, in catalogue order.
+  std::vector<std::unique_ptr<Effect>> instantiate() const;
 
-  /// Human-readable plan: each effect, what it reads and writes; and what does NOT run.
+  /// The stages in the order they run, each with the effects acting there, and what does not run.
   std::string explain() const;
   Json to_json() const;
 
  private:
-  std::vector<std::string> effects_;  ///< in catalogue order
+  Pipeline() = default;
+  std::vector<std::string> names_;
+  std::vector<std::unique_ptr<Effect>> info_;  // one object per named effect, for descriptions
 };
 
 }  // namespace hotbed::sim

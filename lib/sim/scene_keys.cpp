@@ -10,8 +10,6 @@ const bool registered = [] {
          .help = "the effects this scene simulates; nothing else runs (see 'hotbed run --explain')",
          .default_toml = "[\"particle_motion\", \"gravity\", \"contacts\", \"rotation\"]",
          .allowed_fn = effect_names});
-  S.add({.path = "physics.gravity", .type = KeyType::real_array, .unit = "m/s^2",
-         .help = "gravitational acceleration vector", .default_toml = "[0.0, 0.0, -9.81]", .array_length = 3});
   return true;
 }();
 }  // namespace

@@ -1,22 +1,87 @@
-// hotbed — running a scene: build only the effects it names, advance, observe, write.
+// hotbed — the Simulation: builds the shared state a scene's effects need, and runs the stages.
 //
-// run_scene() builds what the pipeline needs and nothing else (no gas grid without a gas effect,
-// no particles without a particle effect), advances to the end time with progress on the log,
-// writes snapshots (ParaView .vtp/.vtr files tied by .pvd collections), CSV time series and
-// gnuplot figures into the output directory, and returns a JSON summary.
+//     const Pipeline p = check_scene(scene);        // every check that can be made before a step
+//     Simulation sim(scene, p, &std::cerr);        // builds only what the named effects need
+//     while (sim.time() < t_end) sim.step();       // one outer step: the stages of effects.h
+//     sim.energy_balance(); sim.momentum();        // conservation bookkeeping
+//
+// Nothing is built that no effect needs: no gas grid without gas_flow, no particles without a
+// particle effect, no particle-to-grid map without a coupling effect, no DEM integration without
+// particle_motion, no contact search without contacts.
+//
+// run_scene() wraps a Simulation with progress, snapshots (ParaView .vtp/.vtr files tied by .pvd
+// collections), CSV time series, profiles and gnuplot figures, and returns a JSON summary.
 #pragma once
 
+#include <array>
+#include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 
+#include "closures/evaluate.h"
 #include "lib/core/json.h"
 #include "lib/sim/effects.h"
+#include "lib/sim/state.h"
 
 namespace hotbed {
 class Scene;
 }
 
 namespace hotbed::sim {
+
+class Simulation {
+ public:
+  /// `pipeline` must come from check_scene(scene). Throws InputError / StabilityError for
+  /// settings refused at build time (time steps above their limits, bad particle files, ...).
+  Simulation(const Scene& scene, const Pipeline& pipeline, std::ostream* log = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// One outer step (dt_gas with a gas, else dt_dem).
+  void step();
+  double time() const { return state_.clock.time; }
+  double dt() const { return state_.clock.dt; }
+  long steps() const { return state_.clock.step; }
+
+  State& state() { return state_; }
+  const State& state() const { return state_; }
+  const Pipeline& pipeline() const { return pipeline_; }
+
+  /// How often an effect was called at a stage (0 for effects not in the pipeline).
+  long calls(const std::string& effect, Stage stage) const;
+  Json calls_json() const;
+
+  /// Heat content of both phases [J]: sum rho_g C_pg eps T_g V + sum m_p C_pp T_p.
+  double heat_content() const;
+  struct EnergyBalance {
+    double initial = 0.0, current = 0.0;  ///< heat content [J]
+    double boundary_in = 0.0;             ///< through the gas boundaries since the start [J]
+    double production = 0.0;              ///< heat produced in the particles since the start [J]
+    double exchange_mismatch = 0.0;       ///< |heat the gas lost - heat the particles gained| [J]
+    double residual = 0.0;                ///< current - initial - boundary_in - production [J]
+    double relative = 0.0;                ///< |residual| / max(|boundary_in| + production, tiny, 1e-300 * current)
+    Json to_json() const;
+  };
+  EnergyBalance energy_balance() const;
+  /// Momentum of the gas (sum over the solved faces of rho eps_f u_f V) and of the particles
+  /// (sum m v) [kg m/s].
+  std::array<double, 3> gas_momentum() const;
+  std::array<double, 3> particle_momentum() const;
+
+  /// Effect reports and closure validity tallies for the summary.
+  Json report() const;
+
+ private:
+  const Pipeline& pipeline_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  std::array<std::vector<Effect*>, kStageCount> by_stage_;
+  std::map<std::string, std::array<long, kStageCount>> calls_;
+  std::unique_ptr<closures::ValidityMonitor> monitor_;
+  State state_;
+  double initial_heat_ = 0.0;
+};
 
 struct RunOptions {
   double end_time = -1.0;      ///< [s]; < 0: the scene's time.end

@@ -111,12 +111,13 @@ BOOST_AUTO_TEST_CASE(scene_refusal_names_file_key_and_limit) {
 
 BOOST_AUTO_TEST_CASE(scene_builder_reads_grid_gas_and_boundaries) {
   const Scene s = Scene::from_string(kScene, "b.toml", {"gas.density=1.2", "boundary.x_max.type=\"free_slip\""});
-  const GasSetup st = gas_setup_from_scene(s);
+  const GasSetup st = gas_setup_from_scene(s, false);
+  BOOST_TEST(gas_setup_from_scene(s, true).properties.gravity[2] == -9.81);
   BOOST_TEST(st.grid.nx() == 8);
   BOOST_TEST(st.grid.nz() == 20);
   BOOST_TEST(st.grid.dz() == 0.0025, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(st.properties.density == 1.2);
-  BOOST_TEST(st.properties.gravity[2] == 0.0);  // physics.effects names no gravity
+  BOOST_TEST(st.properties.gravity[2] == 0.0);  // without the gravity effect
   BOOST_TEST(static_cast<int>(st.boundaries[1].type) == static_cast<int>(BcType::free_slip));
   BOOST_TEST(static_cast<int>(st.boundaries[4].type) == static_cast<int>(BcType::velocity_inlet));
   BOOST_TEST(st.boundaries[4].superficial_velocity == 2.0);

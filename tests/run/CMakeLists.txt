@@ -11,9 +11,9 @@ hotbed_cli_test(run_gas_energy_small LABELS cli unit
 hotbed_cli_test(run_needs_prerequisite LABELS cli unit
   COMMAND run ${PROJECT_SOURCE_DIR}/scenes/empty_column.toml "--set=physics.effects=[\"gas_energy\"]"
   EXIT_CODE 2 REGEX "needs gas_flow")
-hotbed_cli_test(run_unavailable_effect LABELS cli unit
-  COMMAND run "--set=physics.effects=[\"gas_flow\",\"particle_motion\",\"drag\"]"
-  EXIT_CODE 2 REGEX "drag.*cannot run in this build")
+hotbed_cli_test(run_interphase_heat_needs_energy LABELS cli unit
+  COMMAND run "--set=physics.effects=[\"gas_flow\",\"particle_energy\",\"interphase_heat\"]"
+  EXIT_CODE 2 REGEX "interphase_heat' needs gas_energy")
 hotbed_cli_test(run_refuses_unstable_dem_step LABELS cli unit
   COMMAND run --set time.dt_dem=1e-3 --no-files EXIT_CODE 2 REGEX "Rayleigh")
 hotbed_cli_test(run_missing_scene LABELS cli unit COMMAND run /nonexistent.toml EXIT_CODE 2 REGEX "cannot open")
