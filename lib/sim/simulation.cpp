@@ -1,5 +1,6 @@
 #include "lib/sim/simulation.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -137,6 +138,7 @@ Simulation::Simulation(const Scene& scene, const Pipeline& pipeline, std::ostrea
   for (auto& e : effects_) {
     e->setup(scene, s);
     calls_[e->name()].fill(0);
+    seconds_[e->name()].fill(0.0);
     for (Stage st : e->stages()) by_stage_[static_cast<int>(st)].push_back(e.get());
   }
   if (s.gas && s.gas->energy) {
@@ -155,6 +157,7 @@ void Simulation::step() {
   for (int k = 0; k < kStageCount; ++k) {
     const Stage st = static_cast<Stage>(k);
     if (st == Stage::map_particles && s.map) {
+      const auto t0 = std::chrono::steady_clock::now();
       const auto& ps = s.particles->dem->particles();
       // The DEM may have re-sorted the particles: per-index scratch is rebuilt here every step.
       if (moving) {
@@ -168,13 +171,16 @@ void Simulation::step() {
           for (std::size_t i = 0; i < c.size(); ++i) (a == 0 ? s.x.u[i].x : a == 1 ? s.x.u[i].y : s.x.u[i].z) = c[i];
         }
       }
+      seconds_["(mapping)"][k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     if (st == Stage::particle_coupling && moving) {
       auto& fe = s.particles->dem->mutable_particles().external_force;
       std::fill(fe.begin(), fe.end(), dem::Vec3{});
     }
     for (Effect* e : by_stage_[k]) {
+      const auto t0 = std::chrono::steady_clock::now();
       e->act(st, s);
+      seconds_[e->name()][k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++calls_[e->name()][k];
     }
   }
@@ -196,6 +202,22 @@ Json Simulation::calls_json() const {
       if (c[k]) o[stage_name(static_cast<Stage>(k))] = c[k];
     j[name] = o;
   }
+  return j;
+}
+
+Json Simulation::timing_json() const {
+  Json j = Json::object();
+  double total = 0.0;
+  for (const auto& [name, t] : seconds_) {
+    Json o = Json::object();
+    for (int k = 0; k < kStageCount; ++k)
+      if (t[k] > 0.0) {
+        o[stage_name(static_cast<Stage>(k))] = t[k];
+        total += t[k];
+      }
+    j[name] = o;
+  }
+  j["total_s"] = total;
   return j;
 }
 

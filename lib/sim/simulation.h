@@ -52,6 +52,11 @@ class Simulation {
   /// How often an effect was called at a stage (0 for effects not in the pipeline).
   long calls(const std::string& effect, Stage stage) const;
   Json calls_json() const;
+  /// Wall time spent in each effect at each stage since the start [s]; the key "(mapping)" holds the
+  /// particle-to-grid weights and gas-velocity interpolation the Simulation does itself.
+  const std::map<std::string, std::array<double, kStageCount>>& stage_seconds() const { return seconds_; }
+  /// The same as JSON: {effect: {stage: seconds}} and "total_s".
+  Json timing_json() const;
 
   /// Heat content of both phases [J]: sum rho_g C_pg eps T_g V + sum m_p C_pp T_p.
   double heat_content() const;
@@ -78,6 +83,7 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   std::array<std::vector<Effect*>, kStageCount> by_stage_;
   std::map<std::string, std::array<long, kStageCount>> calls_;
+  std::map<std::string, std::array<double, kStageCount>> seconds_;
   std::unique_ptr<closures::ValidityMonitor> monitor_;
   State state_;
   double initial_heat_ = 0.0;

@@ -432,8 +432,8 @@ StepReport GasEnergySolver::step(Field& T, double dt, const EnergyInput& in) con
   const double V = grid_.cell_volume();
 
   // discrete continuity residual (reported; the convective form is insensitive to it)
+  std::vector<double> div(N, 0.0);  // (1/V) sum_f G_f A_f, outward [1/s]
   {
-    std::vector<double> div(N, 0.0);
     for (int a = 0; a < 3; ++a) {
       const Axis ax = static_cast<Axis>(a);
       const double AV = grid_.face_area(ax) / V;
@@ -462,7 +462,12 @@ StepReport GasEnergySolver::step(Field& T, double dt, const EnergyInput& in) con
     for (std::size_t p = 0; p < N; ++p) T1[p] = T[p] - dt * conv[p] / eps1[p];
     const std::vector<double> conv1 = convection(T1, G, false);
     const auto in1 = boundary_inflow(T1, in, true, false);
-    for (std::size_t p = 0; p < N; ++p) conv[p] = 0.5 * (conv[p] + conv1[p]);
+    // (1/V) sum_f G A (T_f - T_P) = div(G T) - T_P div G. Both stages take the continuity part at
+    // T^n (the second adds (T1_P - T^n_P) div G back), so that the step conserves heat exactly when
+    // the porosity changes (moving particles): sum_P [eps^{n+1} T^{n+1} - eps^n T^n] V = what
+    // crosses the boundaries, with eps^{n+1} - eps^n = -dt div G. Where the porosity is steady
+    // (div G = 0) the correction vanishes and the scheme is unchanged.
+    for (std::size_t p = 0; p < N; ++p) conv[p] = 0.5 * (conv[p] + conv1[p] + (T1[p] - T[p]) * div[p]);
     for (int s = 0; s < 6; ++s) conv_in0[s] = 0.5 * (conv_in0[s] + in1[s]);
   }
   const std::vector<double> K = cell_conductance(eps1, in.k_eff_over_k_g);
