@@ -112,13 +112,14 @@ struct GasSolver::Impl {
   // Pressure-correction matrix and solver (rebuilt when eps^{n+1}, beta or dt change).
   Eigen::SparseMatrix<double> A;
   std::unique_ptr<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                                           Eigen::IncompleteCholesky<double>>> cg_ic;
+                                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>> cg_ic;
   std::unique_ptr<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                                            Eigen::DiagonalPreconditioner<double>>> cg_jac;
   bool dirty = true;
   double matrix_dt = -1.0;
   bool has_outlet = false;
   Field div_residual;
+  Eigen::VectorXd phi_prev;  // the last pressure correction: the initial guess of the next solve
 };
 
 GasSolver::GasSolver(const Grid& grid, GasProperties props, std::array<BoundaryCondition, 6> bcs,
@@ -660,14 +661,14 @@ StepInfo GasSolver::step(double dt) {
     if (m.cg_ic) {
       m.cg_ic->setTolerance(rel);
       m.cg_ic->setMaxIterations(opt_.pressure_max_iterations);
-      phi = m.cg_ic->solve(b);
+      phi = m.phi_prev.size() == N ? Eigen::VectorXd(m.cg_ic->solveWithGuess(b, m.phi_prev)) : Eigen::VectorXd(m.cg_ic->solve(b));
       ok = m.cg_ic->info() == Eigen::Success;
       info.pressure_iterations = static_cast<int>(m.cg_ic->iterations());
       err = m.cg_ic->error();
     } else {
       m.cg_jac->setTolerance(rel);
       m.cg_jac->setMaxIterations(opt_.pressure_max_iterations);
-      phi = m.cg_jac->solve(b);
+      phi = m.phi_prev.size() == N ? Eigen::VectorXd(m.cg_jac->solveWithGuess(b, m.phi_prev)) : Eigen::VectorXd(m.cg_jac->solve(b));
       ok = m.cg_jac->info() == Eigen::Success;
       info.pressure_iterations = static_cast<int>(m.cg_jac->iterations());
       err = m.cg_jac->error();
@@ -679,6 +680,8 @@ StepInfo GasSolver::step(double dt) {
                   ", tolerance " + std::to_string(opt_.pressure_tolerance) +
                   "); raise gas_solver.pressure_max_iterations or check the boundary conditions");
   }
+
+  m.phi_prev = phi;
 
   // --- velocity correction and pressure update ----------------------------------------------
   double dumax = 0.0;

@@ -285,6 +285,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   }
   summary["effects"] = sim.report();
   summary["effect_calls"] = sim.calls_json();
+  summary["effect_seconds"] = sim.timing_json();
   if (files) {
     summary["output_directory"] = dir;
     if (scene.boolean("output.csv")) {
