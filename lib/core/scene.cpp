@@ -365,7 +365,7 @@ void Scene::validate_table(const toml::table& t, const std::string& prefix) cons
       case KeyType::string_array: {
         const toml::array* a = n.as_array();
         if (!a) throw error(path, want);
-        if (s->array_length ? a->size() != s->array_length : a->empty())
+        if (s->array_length ? a->size() != s->array_length : (a->empty() && !s->allow_empty))
           throw error(path, want + (s->array_length ? " with exactly " + std::to_string(s->array_length) + " values"
                                                     : " with at least one value"));
         size_t index = 0;

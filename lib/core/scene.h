@@ -52,10 +52,11 @@ struct KeySpec {
   std::string default_toml{};  ///< default as a TOML literal ("0.3", "\"upwind\"", "[0, 0, -9.81]"); empty: none
   bool required = false;
   Range range{};          ///< numeric keys
-  size_t array_length = 0;   ///< arrays: required length, 0 = any non-empty
+  size_t array_length = 0;   ///< arrays: required length, 0 = any non-empty (or empty, with allow_empty)
   std::vector<std::string> allowed{};  ///< strings: allowed values (empty: any)
   std::function<std::vector<std::string>()> allowed_fn{};  ///< strings: allowed values from a registry
   std::string section{};  ///< heading for docs (default: first path segment)
+  bool allow_empty = false;  ///< arrays of any length: the empty array [] is a meaningful value
 
   std::vector<std::string> allowed_names() const;
 };

@@ -52,6 +52,7 @@ bool declare_core_keys() {
            .default_toml = bottom ? "\"velocity_inlet\"" : top ? "\"pressure_outlet\"" : frontback ? "\"free_slip\"" : "\"no_slip\"",
            .allowed = kBoundaryTypes, .section = "boundary"});
     S.add({.path = p + ".velocity", .type = KeyType::real, .unit = "m/s", .help = "velocity_inlet: superficial velocity U normal into the domain (interstitial = U / eps)", .default_toml = "0.5", .range = Range::any(), .section = "boundary"});
+    S.add({.path = p + ".ramp_time", .type = KeyType::real, .unit = "s", .help = "velocity_inlet: the superficial velocity rises linearly from 0 to .velocity over this time, then stays (0: constant; for minimum-fluidization curves)", .default_toml = "0.0", .range = Range::non_negative(), .section = "boundary"});
     S.add({.path = p + ".temperature", .type = KeyType::real, .unit = "K", .help = "velocity_inlet: inflow gas temperature; walls: the wall temperature if the face is listed in gas_energy.isothermal_walls, else ignored (adiabatic)", .default_toml = "330.0", .range = pos, .section = "boundary"});
     S.add({.path = p + ".pressure", .type = KeyType::real, .unit = "Pa", .help = "pressure_outlet: gauge pressure", .default_toml = "0.0", .range = Range::any(), .section = "boundary"});
   }

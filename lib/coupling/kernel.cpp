@@ -58,6 +58,27 @@ void ParticleGridMap::weights_1d(double s, const Axis1D& ax, int* idx, double* w
     return;
   }
   if (kernel_ != KernelType::trilinear) {  // nearest node
+    const double fl = std::floor(s);
+    if (kernel_ == KernelType::satellite && std::fabs(s - fl - 0.5) < 1e-9) {
+      // a satellite point on a cell face (a lattice plane on a face: the paper's bed) is shared
+      // half and half, so the 9/19 of a particle's volume on its middle plane does not all go
+      // one way and bring back the layering of the centroid kernel
+      long j0 = static_cast<long>(fl), j1 = j0 + 1;
+      if (ax.periodic) {
+        j0 = ((j0 % ax.n) + ax.n) % ax.n;
+        j1 = ((j1 % ax.n) + ax.n) % ax.n;
+      } else {
+        j0 = std::min<long>(std::max<long>(j0, ax.lo), ax.hi);
+        j1 = std::min<long>(std::max<long>(j1, ax.lo), ax.hi);
+      }
+      if (j0 != j1) {
+        idx[0] = static_cast<int>(j0);
+        idx[1] = static_cast<int>(j1);
+        w[0] = w[1] = 0.5;
+        *count = 2;
+        return;
+      }
+    }
     long j = std::lround(s);
     if (ax.periodic) j = ((j % ax.n) + ax.n) % ax.n;
     else j = std::min<long>(std::max<long>(j, ax.lo), ax.hi);

@@ -16,7 +16,8 @@
 //              w = 1 - |s - j| for the two nodes j around s = (x - x0)/h - offset. Smooth (C0 in x).
 //   satellite  "divided": the sphere is represented by 19 points of a 3x3x3 cube lattice of pitch
 //              d/3 that lie inside it (the centre, 6 face and 12 edge points; CFDEM's divided
-//              void fraction uses 29), each carrying 1/19, each put in its nearest cell (face).
+//              void fraction uses 29), each carrying 1/19, each put in its nearest cell (face); a
+//              point exactly on a cell face (within 1e-9 h) is shared half and half.
 //
 // Faces: only faces whose velocity the gas solver computes receive weight — interior faces, and
 // on a periodic axis faces 0..n-1 (face n is the same face as 0). A boundary face (wall, inlet,

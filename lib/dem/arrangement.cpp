@@ -388,7 +388,7 @@ Arrangement read_csv(const CsvSpec& spec) {
                          cells[static_cast<std::size_t>(col_of[3])] + ": non-positive diameter (allowed: d > 0, in m)");
     }
     for (int a = 0; a < 3; ++a) {
-      const double lo = spec.box.lo[a] + 0.5 * d, hi = spec.box.hi[a] - 0.5 * d;
+      const double lo = spec.box.lo[a] + 0.5 * d - spec.max_overlap, hi = spec.box.hi[a] - 0.5 * d + spec.max_overlap;
       if (p[a] < lo || p[a] > hi)
         throw InputError(at(lineno) + "column '" + known[static_cast<std::size_t>(a)] + "' (column " +
                          std::to_string(col_of[static_cast<std::size_t>(a)] + 1) + ") = " +

@@ -111,7 +111,7 @@ struct CsvSpec {
   std::string file;                ///< path
   Region box{};                    ///< every sphere must lie inside (the domain)
   double default_diameter = 0.995e-3;  ///< m, for files without a d column
-  double max_overlap = 0.0;        ///< largest overlap (r_i + r_j - |x_i - x_j|) accepted (m)
+  double max_overlap = 0.0;        ///< largest overlap accepted (m): r_i + r_j - |x_i - x_j| between two particles, and how far a particle may press past a box face (a settled bed presses into its walls)
   std::vector<std::string> class_names{};  ///< allowed values of a `class` column
 };
 

@@ -20,7 +20,7 @@ bool declare_arrangement_keys() {
   S.add({.path = "arrangement.solids_fraction", .type = KeyType::real, .unit = "-", .help = "random with count = 0: target solids fraction sum(V_p)/V_region (random sequential addition jams near 0.38)", .default_toml = "0.0", .range = Range::closed(0.0, 0.74), .section = sec});
   S.add({.path = "arrangement.attempts_per_particle", .type = KeyType::integer, .unit = "-", .help = "random: trial positions allowed per particle before giving up", .default_toml = "2000", .range = Range::closed(1, 1.0e9), .section = sec});
   S.add({.path = "arrangement.file", .type = KeyType::string, .help = "csv: particle file (header x,y,z[,d][,vx,vy,vz][,class]; SI units); relative to the scene file's folder", .default_toml = "\"\"", .section = sec});
-  S.add({.path = "arrangement.max_overlap", .type = KeyType::real, .unit = "m", .help = "csv: largest overlap r_i + r_j - |x_i - x_j| accepted between two particles of the file", .default_toml = "0.0", .range = nonneg, .section = sec});
+  S.add({.path = "arrangement.max_overlap", .type = KeyType::real, .unit = "m", .help = "csv: largest overlap accepted: r_i + r_j - |x_i - x_j| between two particles of the file, and how far a particle may press past a box face (a settled bed presses into its walls)", .default_toml = "0.0", .range = nonneg, .section = sec});
   return true;
 }
 

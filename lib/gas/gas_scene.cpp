@@ -30,6 +30,7 @@ GasSetup gas_setup_from_scene(const Scene& scene, bool with_gravity) {
       throw scene.error(p + ".type", "unknown boundary type",
                         "velocity_inlet, pressure_outlet, no_slip, free_slip, periodic");
     b.superficial_velocity = scene.real(p + ".velocity");
+    b.ramp_time = scene.real(p + ".ramp_time");
     b.pressure = scene.real(p + ".pressure");
   }
   for (int a = 0; a < 3; ++a) {

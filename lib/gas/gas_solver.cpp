@@ -287,7 +287,7 @@ void GasSolver::apply_boundary_conditions(double t) {
             if (b.velocity)
               v = b.velocity(grid_.face_center(a, q[0], q[1], q[2]), t)[c];
             else
-              v = inward * b.superficial_velocity / eps_(qc[0], qc[1], qc[2]);
+              v = inward * b.superficial_at(t) / eps_(qc[0], qc[1], qc[2]);
             break;
           case BcType::no_slip:
           case BcType::free_slip: v = 0.0; break;
@@ -538,7 +538,7 @@ StepInfo GasSolver::step(double dt) {
         switch (b.type) {
           case BcType::velocity_inlet:
             v = b.velocity ? b.velocity(grid_.face_center(ac, q[0], q[1], q[2]), t1)[c]
-                           : inward * b.superficial_velocity / eps_np1(qc[0], qc[1], qc[2]);
+                           : inward * b.superficial_at(t1) / eps_np1(qc[0], qc[1], qc[2]);
             break;
           case BcType::no_slip:
           case BcType::free_slip: v = 0.0; break;

@@ -76,6 +76,13 @@ bool parse_bc_type(const std::string& s, BcType* out);
 struct BoundaryCondition {
   BcType type = BcType::no_slip;
   double superficial_velocity = 0.0;  ///< velocity_inlet [m/s], into the domain
+  /// velocity_inlet: the superficial velocity rises linearly from 0 at t = 0 to its value at
+  /// t = ramp_time [s] and stays there (0: constant from the start). A minimum-fluidization curve.
+  double ramp_time = 0.0;
+  /// The superficial inlet velocity at time t [m/s].
+  double superficial_at(double t) const {
+    return ramp_time > 0.0 && t < ramp_time ? superficial_velocity * (t / ramp_time) : superficial_velocity;
+  }
   double pressure = 0.0;              ///< pressure_outlet [Pa]
   std::function<std::array<double, 3>(const std::array<double, 3>& x, double t)> velocity{};
 };

@@ -42,6 +42,11 @@ class InterphaseHeat : public Effect {
   std::string reads() const override { return "T_g (new level), T_p, u_g - v_p and eps_g at the particles"; }
   std::string writes() const override { return "H, T_p and Q on cells; heat received by each particle"; }
   std::vector<Stage> stages() const override { return {Stage::gas_sources, Stage::particle_energy}; }
+  std::string at_stage(Stage s) const override {
+    return s == Stage::gas_sources
+               ? "h per particle from closures.nusselt at eps_g, Re_p, Pr (level n) -> implicit H, T_p and source Q on the gas cells"
+               : "heat received by each particle E = G_T (T_g^{n+1} - T_p^n) + K_T (the gas lost exactly this)";
+  }
   int order() const override { return 110; }
   void setup(const Scene& scene, State& s) override {
     name_ = scene.string("closures.nusselt");

@@ -99,6 +99,10 @@ class PressureGradientForce : public Effect {
   std::string reads() const override { return "p (cells), particle-to-grid weights"; }
   std::string writes() const override { return "external force on the particles"; }
   std::vector<Stage> stages() const override { return {Stage::gas_sources, Stage::particle_coupling}; }
+  std::string at_stage(Stage s) const override {
+    return s == Stage::gas_sources ? "-V_p grad p at level n (enters the drag relaxation as a held force)"
+                                   : "-V_p grad p at level n+1 -> external force on each particle for the sub-steps";
+  }
   int order() const override { return 80; }
   void act(Stage st, State& s) override {
     compute(s);  // gas_sources: level n (enters the drag relaxation); particle_coupling: level n+1
@@ -137,6 +141,12 @@ class Drag : public Effect {
   std::string reads() const override { return "u_g (levels n and n+1), v_p, eps_g at the particles, other particle forces"; }
   std::string writes() const override { return "beta, v_p and momentum source on faces; external force on the particles"; }
   std::vector<Stage> stages() const override { return {Stage::gas_sources, Stage::particle_coupling}; }
+  std::string at_stage(Stage s) const override {
+    return s == Stage::gas_sources
+               ? "drag coefficient per particle from " + std::string("closures.drag") +
+                     " at eps_g and Re_p (level n) -> implicit beta, v_p and source on the gas faces"
+               : "drag impulse J = G (u_g^{n+1} - v_p^n) + K -> external force J / dt_gas on each particle";
+  }
   int order() const override { return 90; }
   void setup(const Scene& scene, State& s) override {
     name_ = scene.string("closures.drag");

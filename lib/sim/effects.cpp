@@ -108,9 +108,11 @@ std::string Pipeline::explain() const {
     if (here.empty() && !map_here) continue;
     os << "  " << k++ << ". " << stage_name(st) << "\n";
     if (map_here) os << "       (particle-to-grid weights at the current particle positions)\n";
-    for (const Effect* e : here)
-      os << "       " << e->name() << ": " << e->description() << "\n"
-         << "         reads " << e->reads() << "; writes " << e->writes() << "\n";
+    for (const Effect* e : here) {
+      const std::string what = e->at_stage(st);
+      os << "       " << e->name() << ": " << (what.empty() ? e->description() : what) << "\n";
+      if (what.empty()) os << "         reads " << e->reads() << "; writes " << e->writes() << "\n";
+    }
     if (st == Stage::dem_substeps)
       for (const auto& e : info_)
         if (e->stages().empty()) os << "       inside each sub-step, " << e->name() << ": " << e->configures() << "\n";

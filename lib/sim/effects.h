@@ -58,6 +58,8 @@ class Effect {
   virtual std::string writes() const = 0;
   /// The stages at which act() is called (empty: it configures the DEM sub-step, see configures()).
   virtual std::vector<Stage> stages() const = 0;
+  /// What it does at one of its stages, for --explain (empty: the description).
+  virtual std::string at_stage(Stage) const { return ""; }
   /// For effects without stages: where they act, for --explain.
   virtual std::string configures() const { return ""; }
   /// Position within a stage (lower first); also the catalogue order.

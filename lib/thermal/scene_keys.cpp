@@ -18,7 +18,7 @@ const bool registered = [] {
   S.add({.path = "gas_energy.isothermal_walls", .type = KeyType::string_array,
          .help = "wall sides (boundary type no_slip or free_slip) held at boundary.<side>.temperature instead of "
                  "adiabatic, e.g. [\"x_min\", \"x_max\"]; walls not listed are adiabatic",
-         .allowed = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"}});
+         .allowed = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"}, .allow_empty = true});
   S.add({.path = "gas_energy.linear_tolerance", .type = KeyType::real, .unit = "-",
          .help = "relative residual |r|/|b| at which conjugate gradients stop in the implicit (diffusion + "
                  "interphase exchange) solve of each gas energy step",
