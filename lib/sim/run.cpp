@@ -11,6 +11,7 @@
 #include "lib/io/atomic_file.h"
 #include "lib/io/gnuplot.h"
 #include "lib/io/vtk.h"
+#include "lib/sim/diagnostics.h"
 #include "lib/sim/progress.h"
 #include "lib/sim/simulation.h"
 
@@ -76,30 +77,6 @@ struct GasOutput {
   }
 };
 
-
-/// Mean porosity over the bed: the cells whose centre lies below the height under which 99 % of
-/// the particles are (splashed particles above it do not count) [-].
-double bed_voidage(const State& s, double* height) {
-  const auto& ps = s.particles->dem->particles();
-  std::vector<double> z(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) z[i] = ps.position[i].z + ps.radius(i);
-  const std::size_t k = std::min(z.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(z.size())));
-  std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(k), z.end());
-  const double H = z[k];
-  *height = H;
-  const grid::Grid& g = s.gas->grid;
-  double sum = 0.0;
-  long n = 0;
-  for (int kk = 0; kk < g.nz(); ++kk) {
-    if (g.zc(kk) > H) break;
-    for (int j = 0; j < g.ny(); ++j)
-      for (int i = 0; i < g.nx(); ++i) {
-        sum += s.gas->eps(i, j, kk);
-        ++n;
-      }
-  }
-  return n ? sum / static_cast<double>(n) : 1.0;
-}
 
 void temperature_stats(const dem::ParticleSet& ps, double* mean, double* sd) {
   double m = 0.0, m2 = 0.0;
@@ -169,8 +146,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     if (dem && vtk) pout.write(*st.particles->dem, k);
     if (gas) {
       const auto d = st.gas->flow->diagnostics();
-      const auto prof = st.gas->flow->pressure_profile(grid::Axis::z);
-      const double dp = prof.front() - prof.back();
+      const double dp = pressure_drop(st);  // inlet face to the top cell
       std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.3g,%.3g,%.6g,%.9g", d.inflow, d.outflow, d.mass_imbalance,
                     d.max_divergence, d.max_velocity, dp);
       ts << buf;
@@ -179,7 +155,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     }
     if (voidage) {
       double H = 0.0;
-      const double e = bed_voidage(st, &H);
+      const double e = bed_voidage(st, &H);  // lib/sim/diagnostics.h
       std::snprintf(buf, sizeof buf, ",%.6g,%.6g", e, H);
       ts << buf;
       eps_s.push_back(e);

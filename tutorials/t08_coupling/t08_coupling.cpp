@@ -42,6 +42,7 @@
 #include "lib/core/timer.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/gnuplot.h"
+#include "lib/sim/diagnostics.h"
 #include "verification/coupling/coupled_run.h"
 #include "verification/fixed_bed/fixed_bed_problem.h"
 
@@ -183,9 +184,8 @@ int main(int argc, char** argv) {
     while (bub.sim->time() < bubbling_time - 1e-9) {
       bub.sim->step();
       if (bub.sim->steps() % 25) continue;
-      const auto p = B.gas->flow->pressure_profile(grid::Axis::z);
       t.push_back(bub.sim->time());
-      dp.push_back(p[0] + 0.5 * (p[0] - p[1]) - p.back());
+      dp.push_back(sim::pressure_drop(B));  // inlet face to the top cell (lib/sim/diagnostics.h)
       double m = 0.0;
       for (double T : B.particles->dem->particles().temperature) m += T;
       tpm.push_back(m / static_cast<double>(B.particles->dem->particles().size()));

@@ -16,6 +16,7 @@
 #include "hotbed_paper_scene.h"
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
+#include "lib/sim/diagnostics.h"
 #include "verification/common/case.h"
 #include "verification/coupling/coupled_run.h"
 
@@ -66,7 +67,7 @@ class BubblingSmokeCase : public VerificationCase {
     const double A = G.grid.length(grid::Axis::x) * G.grid.length(grid::Axis::y);
     double mass = 0.0;
     for (double m : ps.mass) mass += m;
-    const double g = 9.81, rho_g = G.density;
+    const double g = 9.81;
     std::vector<double> dp, dp_exp, voidage;
     bool finite = true;
     const double t_end = 0.2, t0 = 0.1;
@@ -76,31 +77,9 @@ class BubblingSmokeCase : public VerificationCase {
       finite = finite && all_finite(st);
       if (!finite) break;
       if (run.sim->time() < t0 - 1e-9) continue;
-      const auto p = G.flow->pressure_profile(grid::Axis::z);
-      dp.push_back(p[0] + 0.5 * (p[0] - p[1]) - p.back());
-      double col = 0.0;
-      for (int k = 0; k < G.grid.nz(); ++k) {
-        double e = 0.0;
-        for (int j = 0; j < G.grid.ny(); ++j)
-          for (int i = 0; i < G.grid.nx(); ++i) e += G.eps(i, j, k);
-        col += e / (G.grid.nx() * G.grid.ny()) * G.grid.dz();
-      }
-      col -= 0.5 * G.grid.dz();  // to the top cell's centre
-      dp_exp.push_back(mass * g / A + rho_g * g * col);
-      // bed voidage below the 99 % bed height
-      std::vector<double> z(ps.size());
-      for (std::size_t i = 0; i < ps.size(); ++i) z[i] = ps.position[i].z + ps.radius(i);
-      const std::size_t k99 = static_cast<std::size_t>(0.99 * static_cast<double>(z.size()));
-      std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(k99), z.end());
-      double s = 0.0;
-      long n = 0;
-      for (int k = 0; k < G.grid.nz() && G.grid.zc(k) < z[k99]; ++k)
-        for (int j = 0; j < G.grid.ny(); ++j)
-          for (int i = 0; i < G.grid.nx(); ++i) {
-            s += G.eps(i, j, k);
-            ++n;
-          }
-      voidage.push_back(s / static_cast<double>(std::max(1L, n)));
+      dp.push_back(sim::pressure_drop(st));
+      dp_exp.push_back(mass * g / A + sim::gas_column_weight(st));
+      voidage.push_back(sim::bed_voidage(st));
     }
     Json j = Json::object();
     j["name"] = name();

@@ -24,6 +24,7 @@
 #include "closures/drag.h"
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
+#include "lib/sim/diagnostics.h"
 #include "lib/dem/arrangement.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/gnuplot.h"
@@ -91,7 +92,6 @@ class MinFluidizationCase : public VerificationCase {
                                                  "boundary.z_min.velocity=" + std::to_string(Umax),
                                                  "boundary.z_min.ramp_time=" + std::to_string(Tramp)});
     const auto& st = run.sim->state();
-    const auto& G = *st.gas;
     const auto& ps = st.particles->dem->particles();
     double mass = 0.0;
     for (double m : ps.mass) mass += m;
@@ -103,16 +103,7 @@ class MinFluidizationCase : public VerificationCase {
     while (run.sim->time() < Tramp - 1e-9) {
       run.sim->step();
       if (run.sim->steps() % 50 != 0) continue;
-      const auto p = G.flow->pressure_profile(grid::Axis::z);
-      double col = 0.0;
-      for (int k = 0; k < G.grid.nz(); ++k) {
-        double e = 0.0;
-        for (int j = 0; j < G.grid.ny(); ++j)
-          for (int i = 0; i < G.grid.nx(); ++i) e += G.eps(i, j, k);
-        col += e / (G.grid.nx() * G.grid.ny()) * G.grid.dz();
-      }
-      col -= 0.5 * G.grid.dz();
-      const double dp = p[0] + 0.5 * (p[0] - p[1]) - p.back() - G.density * 9.81 * col;
+      const double dp = sim::pressure_drop(st) - sim::gas_column_weight(st);
       const double U = Umax * run.sim->time() / Tramp;
       Us.push_back(U);
       dps.push_back(dp);
