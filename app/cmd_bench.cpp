@@ -3,14 +3,18 @@
 //   hotbed bench dem                          settle the paper's H0/W = 0.5 bed, 20,000 steps
 //   hotbed bench dem --steps 2000 --format json
 //   hotbed bench dem --jitter 0               the perfect lattice (columns that never touch sideways)
+//   hotbed bench cfd-dem                      the paper's bubbling bed, 0.05 s, coupled vs the DEM alone
+//   hotbed bench cfd-dem --end-time 0.002 --format json
 //
-// The benchmark itself is bench/dem_bench.h (also built alone as hotbed_bench_dem).
+// The benchmarks themselves are bench/dem_bench.h (also built alone as hotbed_bench_dem) and
+// bench/cfd_dem/cfd_dem_bench.h (docs/bench_cfd_dem.md).
 #include <iostream>
 #include <sstream>
 
 #include "app/command.h"
 #include "lib/core/error.h"
 #include "lib/core/registry.h"
+#include "bench/cfd_dem/cfd_dem_bench.h"
 #include "bench/dem_bench.h"
 
 namespace hotbed::app {
@@ -18,7 +22,7 @@ namespace {
 
 class BenchCommand : public Command {
  public:
-  std::string description() const override { return "throughput benchmarks: dem (the paper's bed settling, particle-steps/s)"; }
+  std::string description() const override { return "throughput benchmarks: dem (the paper's bed settling), cfd-dem (the coupled bed against the DEM alone); particle-steps/s"; }
   int order() const override { return 80; }
   void setup(CLI::App& sub) override {
     sub.require_subcommand(1);
@@ -30,9 +34,28 @@ class BenchCommand : public Command {
     dem_->add_option("--model", model_, "contact law: hertz_mindlin | linear_spring_dashpot")->check(CLI::IsMember({"hertz_mindlin", "linear_spring_dashpot"}));
     dem_->add_option("--segment", segment_, "steps per reported segment (throughput is also given per segment)")->check(CLI::Range(1L, 100000000L));
     add_format_option(*dem_, format_);
+
+    cfd_ = sub.add_subcommand("cfd-dem", "the paper's H0/W = 0.5, u0 = 0.5 m/s bubbling bed coupled, and the same particles with the "
+                                         "DEM alone, side by side; prints both particle-steps/s and their ratio (goal >= 0.7)");
+    cfd_->add_option("--end-time", cfd_opt_.end_time, "simulated time of each run [s], rounded to whole gas steps (2e-4 s in the paper scene)")
+        ->check(CLI::PositiveNumber);
+    cfd_->add_option("--segment", cfd_opt_.segment, "simulated time per reported segment [s]; the two runs alternate by segment")
+        ->check(CLI::PositiveNumber);
+    cfd_->add_option("--scene", cfd_opt_.scene_file, "scene file (TOML) instead of the embedded scenes/paper/bubbling_h05_u05.toml");
+    cfd_->add_option("--set", cfd_opt_.sets, "override a scene value in both runs: key.path=value (repeatable, validated)");
+    add_format_option(*cfd_, format_);
   }
 
   int run(CLI::App&) override {
+    if (cfd_->parsed()) {
+      bench::CfdDemBenchOptions o = cfd_opt_;
+      o.progress = &std::cerr;
+      std::string text;
+      Json out = bench::run_cfd_dem_bench(o, text);
+      out["options"] = options_used(*cfd_);
+      emit(format_, out, text);
+      return 0;
+    }
     bench::DemBenchOptions o;
     o.steps = steps_;
     o.segment = segment_;
@@ -49,6 +72,8 @@ class BenchCommand : public Command {
 
  private:
   CLI::App* dem_ = nullptr;
+  CLI::App* cfd_ = nullptr;
+  bench::CfdDemBenchOptions cfd_opt_;
   long steps_ = 20000, segment_ = 1000;
   double jitter_ = 2.0e-6, skin_ = 2.0e-4;
   int sort_interval_ = 1000;
