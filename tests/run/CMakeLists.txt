@@ -17,3 +17,22 @@ hotbed_cli_test(run_interphase_heat_needs_energy LABELS cli unit
 hotbed_cli_test(run_refuses_unstable_dem_step LABELS cli unit
   COMMAND run --set time.dt_dem=1e-3 --no-files EXIT_CODE 2 REGEX "Rayleigh")
 hotbed_cli_test(run_missing_scene LABELS cli unit COMMAND run /nonexistent.toml EXIT_CODE 2 REGEX "cannot open")
+
+# Coupled scenes (docs/coupling.md).
+hotbed_cli_test(run_explain_fixed_bed LABELS cli unit coupling
+  COMMAND run ${PROJECT_SOURCE_DIR}/scenes/paper/fixed_bed_section3.toml --explain
+  REGEX "interphase_heat.*particles are frozen: no DEM integration and no contact search")
+hotbed_cli_test(run_explain_bubbling LABELS cli unit coupling
+  COMMAND run ${PROJECT_SOURCE_DIR}/scenes/paper/bubbling_h05_u05.toml --explain
+  REGEX "particle_coupling.*dem_substeps.*inside each sub-step, contacts.*not run \\(not named in physics.effects\\): \\(nothing\\)")
+hotbed_cli_test(run_bubbling_small LABELS cli unit coupling
+  COMMAND run ${PROJECT_SOURCE_DIR}/scenes/paper/bubbling_h05_u05.toml "--set=domain.size=[0.01, 0.01, 0.1]"
+          "--set=grid.cells=[4, 4, 40]" --set arrangement.count=2000 --end-time 0.004 --output run_bubbling_small --format json
+  EXIT_CODE 0 REGEX "\"energy_balance\".*\"relative_residual\".*\"momentum_exchange\".*\"effect_calls\"")
+# A cell holding more solid than its volume stops the run before the first step (exit 1), naming
+# the cell, the kernel and what to change.
+hotbed_cli_test(run_porosity_out_of_range LABELS cli unit coupling
+  COMMAND run ${PROJECT_SOURCE_DIR}/scenes/paper/bubbling_h05_u05.toml "--set=domain.size=[0.004, 0.004, 0.004]"
+          "--set=grid.cells=[8, 8, 8]" --set arrangement.count=0 "--set=coupling.kernel=\"centroid\""
+          "--set=physics.effects=[\"gas_flow\", \"porosity\"]" --no-files
+  EXIT_CODE 1 REGEX "porosity eps_g = -.* in cell \\(.*\\) with kernel centroid.*larger cells")
