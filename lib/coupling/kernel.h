@@ -63,7 +63,8 @@ class ParticleGridMap {
   const grid::Grid& grid() const { return grid_; }
 
   /// Recompute all weights for particles at x [m] with diameters d [m]. A particle centre
-  /// outside the box (beyond half a diameter) throws hotbed::Error naming it: it has left.
+  /// outside the box (beyond half a diameter; periodic axes wrap) throws CheckFailed naming it:
+  /// the run stops (exit 1), since it has left the gas.
   void update(const std::vector<dem::Vec3>& x, const std::vector<double>& d);
   std::size_t particles() const { return n_; }
 

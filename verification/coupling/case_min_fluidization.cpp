@@ -9,6 +9,8 @@
 // 2. Ramp: the inlet superficial velocity rises linearly from 0 to 0.35 m/s over 0.7 s
 //    (boundary.z_min.ramp_time), every effect of the paper's cold flow on (gas_flow, gravity,
 //    porosity, drag = Beetstra, pressure_gradient_force, particle_motion, contacts, rotation).
+//    The walls are frictionless in both steps (walls.friction = 0): walls with friction carry part
+//    of the weight of a pseudo-2D bed, which is physics, but not the coupling's.
 // 3. Read off: the pressure drop dp (inlet face to the top cell) minus the weight of the gas column
 //    against U. The plateau is its mean for U in [0.30, 0.35] m/s; pass if within 5 % of N m_p g / A
 //    (bed weight per area). u_mf is where the fixed-bed branch, a least-squares fit dp = a U + b U^2
@@ -49,9 +51,13 @@ class MinFluidizationCase : public VerificationCase {
     const int nx = opt.quick ? 8 : 32;
     const std::string size = "domain.size=[" + std::to_string(W) + ", 0.01, 0.2]";
     const std::string cells = "grid.cells=[" + std::to_string(nx) + ", 4, 80]";
+    // frictionless walls: the walls then carry none of the bed's weight, so the plateau measures
+    // the coupling alone (with the paper scenes' assumed wall friction 0.3 the front and back walls,
+    // 10 d apart, hold about 7.5 % of it: measured 168.8 Pa against 157.0 Pa at both widths)
+    const std::string walls = "walls.friction=0.0";
     // ---- 1. pour and settle (DEM only) ----
     WallTimer t_pour;
-    CoupledRun pour(kPaperBubblingScene, "poured bed", {size, cells, "arrangement.type=\"random\"",
+    CoupledRun pour(kPaperBubblingScene, "poured bed", {size, cells, walls, "arrangement.type=\"random\"",
                                                          "arrangement.count=" + std::to_string(N),
                                                          "arrangement.region_max=[" + std::to_string(W) + ", 0.01, 0.075]",
                                                          "physics.effects=[\"particle_motion\", \"gravity\", \"contacts\", \"rotation\"]"});
@@ -84,7 +90,7 @@ class MinFluidizationCase : public VerificationCase {
     const double pour_s = t_pour.seconds();
     // ---- 2. ramp ----
     const double Umax = 0.35, Tramp = 0.7;
-    CoupledRun run(kPaperBubblingScene, "ramp", {size, cells, "arrangement.type=\"csv\"", "arrangement.file=\"" + csv + "\"",
+    CoupledRun run(kPaperBubblingScene, "ramp", {size, cells, walls, "arrangement.type=\"csv\"", "arrangement.file=\"" + csv + "\"",
                                                  "arrangement.count=" + std::to_string(N),
                                                  "arrangement.max_overlap=1e-4",
                                                  "physics.effects=[\"gas_flow\", \"gravity\", \"porosity\", \"drag\", "
