@@ -179,7 +179,7 @@ void ParticleGridMap::update(const std::vector<dem::Vec3>& x, const std::vector<
       const double r = 0.5 * d[p];
       if (!std::isfinite(c[a]) || (!periodic_[a] && (c[a] < o[a] - r || c[a] > o[a] + L[a] + r))) {
         std::ostringstream os;
-        os << "run stopped: a particle (index " << p << ") is outside the gas domain: position (" << x[p].x << ", " << x[p].y << ", "
+        os << "a particle (index " << p << ") is outside the gas domain: position (" << x[p].x << ", " << x[p].y << ", "
            << x[p].z << ") m, domain [" << o[0] << ", " << o[0] + L[0] << "] x [" << o[1] << ", " << o[1] + L[1]
            << "] x [" << o[2] << ", " << o[2] + L[2]
            << "] m (without the contacts effect no wall holds the particles; with it, dem.box_walls may miss a face, or "

@@ -230,8 +230,12 @@ void DemEngine::build_lists() {
   double rmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = ps.position[i];
-    HOTBED_VERIFY(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z),
-                  "particle " << ps.id[i] << " has a non-finite position at t = " << time << " s (unstable run?)");
+    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))) {
+      std::ostringstream os;
+      os << "run stopped at t = " << time << " s (DEM step " << steps << "): particle " << ps.id[i]
+         << " has a non-finite position: the run is unstable (a smaller time.dt_dem, or check the forces on it)";
+      throw CheckFailed(os.str());
+    }
     lo.x = std::min(lo.x, x.x); lo.y = std::min(lo.y, x.y); lo.z = std::min(lo.z, x.z);
     hi.x = std::max(hi.x, x.x); hi.y = std::max(hi.y, x.y); hi.z = std::max(hi.z, x.z);
     rmax = std::max(rmax, radius[i]);

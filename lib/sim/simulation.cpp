@@ -161,7 +161,13 @@ void Simulation::step() {
       const auto& ps = s.particles->dem->particles();
       // The DEM may have re-sorted the particles: per-index scratch is rebuilt here every step.
       if (moving) {
-        s.map->update(ps.position, ps.diameter);
+        try {
+          s.map->update(ps.position, ps.diameter);
+        } catch (const CheckFailed& e) {
+          std::ostringstream os;
+          os << "run stopped at t = " << s.clock.time << " s (step " << s.clock.step << "): " << e.what();
+          throw CheckFailed(os.str());
+        }
         for (std::size_t i = 0; i < ps.size(); ++i) s.x.volume[i] = ps.volume(i);
       }
       if (s.gas) {  // gas velocity at the particles, level n (Re for the closures)
@@ -187,6 +193,37 @@ void Simulation::step() {
   s.clock.time = (s.clock.step + 1) * s.clock.dt;
   ++s.clock.step;
   s.total.add(s.step);
+  check_finite();
+}
+
+void Simulation::check_finite() const {
+  const State& s = state_;
+  auto fail = [&](const std::string& field, const std::string& where, double v) {
+    std::ostringstream os;
+    os << "run stopped at t = " << s.clock.time << " s (step " << s.clock.step << "): " << field << " = " << v << " at "
+       << where << ": the run is unstable (smaller time steps, or check the scene's forces and sources)";
+    throw CheckFailed(os.str());
+  };
+  if (s.gas) {
+    const GasPhase& G = *s.gas;
+    for (int a = 0; a < 3; ++a) {
+      const grid::Field& u = G.flow->velocity()[static_cast<grid::Axis>(a)];
+      for (std::size_t f = 0; f < u.size(); ++f)
+        if (!std::isfinite(u[f])) fail(std::string("gas velocity u_") + "xyz"[a], "face " + std::to_string(f), u[f]);
+    }
+    if (G.energy)
+      for (std::size_t c = 0; c < G.T.size(); ++c)
+        if (!std::isfinite(G.T[c]) || !(G.T[c] > 0.0)) fail("gas temperature T_g [K]", "cell " + std::to_string(c), G.T[c]);
+  }
+  if (s.particles) {
+    const auto& ps = s.particles->dem->particles();
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const dem::Vec3& v = ps.velocity[i];
+      if (!std::isfinite(v.x + v.y + v.z)) fail("particle velocity [m/s]", "particle " + std::to_string(ps.id[i]), v.x + v.y + v.z);
+      if (!std::isfinite(ps.temperature[i]) || !(ps.temperature[i] > 0.0))
+        fail("particle temperature [K]", "particle " + std::to_string(ps.id[i]), ps.temperature[i]);
+    }
+  }
 }
 
 long Simulation::calls(const std::string& effect, Stage stage) const {

@@ -39,7 +39,9 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// One outer step (dt_gas with a gas, else dt_dem).
+  /// One outer step (dt_gas with a gas, else dt_dem). Afterwards every gas velocity, gas and
+  /// particle temperature and particle velocity is checked: a non-finite value (or a temperature
+  /// <= 0 K) stops the run with CheckFailed (exit 1) naming the time, step, field and where.
   void step();
   double time() const { return state_.clock.time; }
   double dt() const { return state_.clock.dt; }
@@ -84,6 +86,7 @@ class Simulation {
   std::array<std::vector<Effect*>, kStageCount> by_stage_;
   std::map<std::string, std::array<long, kStageCount>> calls_;
   std::map<std::string, std::array<double, kStageCount>> seconds_;
+  void check_finite() const;
   std::unique_ptr<closures::ValidityMonitor> monitor_;
   State state_;
   double initial_heat_ = 0.0;

@@ -36,3 +36,10 @@ hotbed_cli_test(run_porosity_out_of_range LABELS cli unit coupling
           "--set=grid.cells=[8, 8, 8]" --set arrangement.count=0 "--set=coupling.kernel=\"centroid\""
           "--set=physics.effects=[\"gas_flow\", \"porosity\"]" --no-files
   EXIT_CODE 1 REGEX "porosity eps_g = -.* in cell \\(.*\\) with kernel centroid.*larger cells")
+# A run that blows up (DEM step 20 times the Rayleigh limit, allowed on purpose) stops with exit 1
+# and says when and why; it never ends in a summary that looks like success.
+hotbed_cli_test(run_blow_up_stops LABELS cli unit coupling
+  COMMAND run ${PROJECT_SOURCE_DIR}/scenes/paper/bubbling_h05_u05.toml "--set=domain.size=[0.01, 0.01, 0.1]"
+          "--set=grid.cells=[4, 4, 40]" --set arrangement.count=2000 --set time.dt_dem=2e-4
+          --set time.allow_unstable_dt=true --end-time 0.05 --no-files
+  EXIT_CODE 1 REGEX "run stopped at t = .* s \\(step [0-9]+\\)")
