@@ -1,5 +1,6 @@
 #include "lib/coupling/kernel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -37,8 +38,10 @@ const std::vector<dem::Vec3>& satellite_points() {
   return pts;
 }
 
-ParticleGridMap::ParticleGridMap(const grid::Grid& g, KernelType kernel, std::array<bool, 3> periodic)
+ParticleGridMap::ParticleGridMap(const grid::Grid& g, KernelType kernel, std::array<bool, 3> periodic,
+                                 double smoothing_length)
     : grid_(g), kernel_(kernel), periodic_(periodic) {
+  set_smoothing(smoothing_length);
   for (int a = 0; a < 3; ++a) {
     const int n = g.cells()[a];
     if (periodic[a]) {
@@ -193,18 +196,80 @@ void ParticleGridMap::update(const std::vector<dem::Vec3>& x, const std::vector<
   for (int a = 0; a < 3; ++a) build(faces_[a], a, x, d);
 }
 
+void ParticleGridMap::set_smoothing(double length) {
+  HOTBED_VERIFY(length >= 0.0 && std::isfinite(length), "smoothing length " << length << " m must be >= 0");
+  smoothing_length_ = length;
+  const double h = std::min({grid_.dx(), grid_.dy(), grid_.dz()}), nu = 0.125;
+  passes_ = length > 0.0 ? static_cast<int>(std::ceil(length * length / (2.0 * nu * h * h))) : 0;
+}
+
+void ParticleGridMap::smooth(grid::Field& f, int fa) const {
+  if (passes_ == 0) return;
+  const auto e = f.extent();
+  const double nu = 0.125;
+  // active range of each axis on this lattice
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    if (a == fa) {
+      lo[a] = active_lo_[a];
+      hi[a] = active_hi_[a];
+    } else {
+      lo[a] = 0;
+      hi[a] = grid_.cells()[a] - 1;
+    }
+  }
+  if (fa >= 0 && hi[fa] < lo[fa]) return;
+  grid::Field g = f;
+  for (int pass = 0; pass < passes_; ++pass) {
+    g = f;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          const int q[3] = {i, j, k};
+          double flux = 0.0;
+          for (int a = 0; a < 3; ++a) {
+            const int n = hi[a] - lo[a] + 1;
+            if (n < 2) continue;
+            for (int dir = -1; dir <= 1; dir += 2) {
+              int r[3] = {i, j, k};
+              r[a] += dir;
+              if (r[a] < lo[a] || r[a] > hi[a]) {
+                if (!periodic_[a]) continue;  // no flux through a boundary
+                r[a] = r[a] < lo[a] ? hi[a] : lo[a];
+              }
+              flux += g(r[0], r[1], r[2]) - g(q[0], q[1], q[2]);
+            }
+          }
+          f(i, j, k) = g(i, j, k) + nu * flux;
+        }
+  }
+  (void)e;
+}
+
 void ParticleGridMap::scatter_cells(const std::vector<double>& value, grid::Field& out) const {
+  grid::Field raw(grid_, grid::Location::cell, 0.0);
+  grid::Field& dst = passes_ ? raw : out;
   for (std::size_t p = 0; p < n_; ++p) {
     const double v = value[p];
-    for (std::uint32_t k = cells_.start[p]; k < cells_.start[p + 1]; ++k) out[cells_.index[k]] += cells_.weight[k] * v;
+    for (std::uint32_t k = cells_.start[p]; k < cells_.start[p + 1]; ++k) dst[cells_.index[k]] += cells_.weight[k] * v;
+  }
+  if (passes_) {
+    smooth(raw, -1);
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] += raw[c];
   }
 }
 
 void ParticleGridMap::scatter_faces(int axis, const std::vector<double>& value, grid::Field& out) const {
   const Stencil& st = faces_[axis];
+  grid::Field raw(grid_, grid::face_location(static_cast<grid::Axis>(axis)), 0.0);
+  grid::Field& dst = passes_ ? raw : out;
   for (std::size_t p = 0; p < n_; ++p) {
     const double v = value[p];
-    for (std::uint32_t k = st.start[p]; k < st.start[p + 1]; ++k) out[st.index[k]] += st.weight[k] * v;
+    for (std::uint32_t k = st.start[p]; k < st.start[p + 1]; ++k) dst[st.index[k]] += st.weight[k] * v;
+  }
+  if (passes_) {
+    smooth(raw, axis);
+    for (std::size_t f = 0; f < out.size(); ++f) out[f] += raw[f];
   }
   if (periodic_[axis]) {  // face n is face 0
     const auto e = out.extent();
@@ -229,6 +294,12 @@ double ParticleGridMap::gather_cell(std::size_t p, const grid::Field& field) con
 
 void ParticleGridMap::gather_cells(const grid::Field& field, std::vector<double>& out) const {
   out.resize(n_);
+  if (passes_) {
+    grid::Field s = field;
+    smooth(s, -1);
+    for (std::size_t p = 0; p < n_; ++p) out[p] = gather_cell(p, s);
+    return;
+  }
   for (std::size_t p = 0; p < n_; ++p) out[p] = gather_cell(p, field);
 }
 
@@ -241,6 +312,12 @@ double ParticleGridMap::gather_face(int axis, std::size_t p, const grid::Field& 
 
 void ParticleGridMap::gather_faces(int axis, const grid::Field& field, std::vector<double>& out) const {
   out.resize(n_);
+  if (passes_) {
+    grid::Field s = field;
+    smooth(s, axis);
+    for (std::size_t p = 0; p < n_; ++p) out[p] = gather_face(axis, p, s);
+    return;
+  }
   for (std::size_t p = 0; p < n_; ++p) out[p] = gather_face(axis, p, field);
 }
 

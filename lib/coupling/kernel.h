@@ -56,8 +56,19 @@ struct Stencil {
 
 class ParticleGridMap {
  public:
-  /// periodic[a]: axis a is periodic for the gas (faces n and 0 coincide).
-  ParticleGridMap(const grid::Grid& g, KernelType kernel, std::array<bool, 3> periodic);
+  /// periodic[a]: axis a is periodic for the gas (faces n and 0 coincide). smoothing_length L [m]
+  /// > 0 adds diffusion smoothing to every scatter and gather (see set_smoothing).
+  ParticleGridMap(const grid::Grid& g, KernelType kernel, std::array<bool, 3> periodic, double smoothing_length = 0.0);
+
+  /// Diffusion smoothing of the mapped fields over a length L [m] (0: off): m explicit passes
+  ///     X_c += nu sum_{c' nb of c} (X_c' - X_c),   nu = 1/8,   m = ceil(L^2 / (2 nu h_min^2)),
+  /// over the neighbours on the same lattice (cells, or the solved faces of one axis; periodic axes
+  /// wrap, boundaries pass no flux). Each pass conserves the sum exactly and is symmetric, so
+  /// scatter becomes S W and gather W^T S: mapping and interpolation stay each other's transpose.
+  /// The added variance per axis is 2 nu m h^2 >= L^2 (a Gaussian of standard deviation L).
+  void set_smoothing(double length);
+  double smoothing_length() const { return smoothing_length_; }
+  int smoothing_passes() const { return passes_; }
 
   KernelType kernel() const { return kernel_; }
   const grid::Grid& grid() const { return grid_; }
@@ -78,8 +89,10 @@ class ParticleGridMap {
   void scatter_faces(int axis, const std::vector<double>& value, grid::Field& out) const;
   /// sum_c w_pc field[c] for every particle.
   void gather_cells(const grid::Field& field, std::vector<double>& out) const;
+  /// One particle's sum_c w_pc field[c], without smoothing (the vector forms smooth first).
   double gather_cell(std::size_t p, const grid::Field& field) const;
   void gather_faces(int axis, const grid::Field& field, std::vector<double>& out) const;
+  /// One particle's face sum, without smoothing.
   double gather_face(int axis, std::size_t p, const grid::Field& field) const;
   /// True if the faces of `axis` have at least one active face (the component is coupled).
   bool axis_coupled(int axis) const { return active_hi_[axis] >= active_lo_[axis]; }
@@ -92,6 +105,10 @@ class ParticleGridMap {
   };
   void weights_1d(double s, const Axis1D& ax, int* idx, double* w, int* count) const;
   void build(Stencil& st, int axis_of_faces, const std::vector<dem::Vec3>& x, const std::vector<double>& d);
+  /// m passes of the smoothing on the lattice of cells (fa < 0) or of the faces of axis fa.
+  void smooth(grid::Field& f, int fa) const;
+  double smoothing_length_ = 0.0;
+  int passes_ = 0;
 
   grid::Grid grid_;
   KernelType kernel_;

@@ -119,7 +119,10 @@ Simulation::Simulation(const Scene& scene, const Pipeline& pipeline, std::ostrea
     for (int a = 0; a < 3; ++a)
       periodic[a] = s.gas->flow->boundary(static_cast<grid::Side>(2 * a)).type == gas::BcType::periodic;
     s.map = std::make_unique<coupling::ParticleGridMap>(s.gas->grid, coupling::parse_kernel(scene.string("coupling.kernel")),
-                                                       periodic);
+                                                       periodic, scene.real("coupling.smoothing_length"));
+    if (log && s.map->smoothing_passes() > 0)
+      *log << "mapping: kernel " << scene.string("coupling.kernel") << ", smoothing over "
+           << s.map->smoothing_length() << " m (" << s.map->smoothing_passes() << " diffusion passes)\n";
     const auto& ps = s.particles->dem->particles();
     s.map->update(ps.position, ps.diameter);
   }

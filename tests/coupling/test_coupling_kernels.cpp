@@ -302,7 +302,7 @@ const Grid& trap_grid() {
 double trap_eps_true() { return 1.0 - std::numbers::pi / 6.0 * std::pow(kD / kA, 3); }
 
 // Plane-averaged porosity of each z layer of cells.
-std::vector<double> trap_layers(KernelType kt) {
+std::vector<double> trap_layers(KernelType kt, double smoothing = 0.0) {
   const Grid& g = trap_grid();
   std::vector<Vec3> x;
   for (int k = 0; k < 20; ++k)
@@ -310,7 +310,7 @@ std::vector<double> trap_layers(KernelType kt) {
       for (int j = 0; j < 8; ++j) x.push_back({i * kA + kA / 2, j * kA + kA / 2, k * kA + kA / 2});
   const std::vector<double> dv(x.size(), kD);
   const std::vector<double> V(x.size(), std::numbers::pi * kD * kD * kD / 6.0);
-  ParticleGridMap map(g, kt, {false, false, false});
+  ParticleGridMap map(g, kt, {false, false, false}, smoothing);
   map.update(x, dv);
   Field solid(g, Location::cell, 0.0);
   map.scatter_cells(V, solid);
@@ -374,4 +374,53 @@ BOOST_AUTO_TEST_CASE(layering_trap_satellite_stays_near_the_true_porosity) {
   // Always asserted: the satellite kernel is at least better than the centroid (amplitude ratio 9/19).
   BOOST_TEST(worst < 0.5 * interior_deviation(c));
   BOOST_TEST(worst < 0.02);
+}
+
+// Diffusion smoothing (coupling.smoothing_length): every scatter and gather of the map passes
+// through m explicit diffusion passes that conserve the sum and are symmetric, so conservation and
+// the transpose property hold as without it, and a smoothing length of one cell flattens the
+// centroid kernel's layering on the paper's lattice. Measured: centroid alternation 0.103 -> 0.014
+// with L = 2.5 mm (m = 8 passes); conservation 1e-15; transpose 1e-16 (relative).
+BOOST_AUTO_TEST_CASE(smoothing_conserves_and_stays_the_transpose) {
+  for (const auto& gc : grid_cases()) {
+    const Particles P = random_particles(gc, 300, 11u);
+    ParticleGridMap map(gc.grid, KernelType::trilinear, gc.periodic, 1.5e-3);
+    BOOST_TEST(map.smoothing_passes() > 0);
+    map.update(P.x, P.d);
+    std::vector<double> a(P.x.size());
+    double total = 0.0;
+    for (std::size_t p = 0; p < a.size(); ++p) total += a[p] = 1.0 + 0.001 * static_cast<double>(p % 17);
+    Field c(gc.grid, Location::cell, 0.0);
+    map.scatter_cells(a, c);
+    double sum = 0.0;
+    for (double v : c.data()) sum += v;
+    BOOST_TEST(std::fabs(sum / total - 1.0) < 1e-12, gc.name << ": cell sum " << sum << " vs " << total);
+    // transpose: sum_p a_p gather(F)_p == sum_c scatter(a)_c F_c
+    Field F(gc.grid, Location::cell, 0.0);
+    for (std::size_t k = 0; k < F.size(); ++k) F[k] = std::sin(0.7 * static_cast<double>(k)) + 2.0;
+    std::vector<double> gF;
+    map.gather_cells(F, gF);
+    double lhs = 0.0, rhs = 0.0;
+    for (std::size_t p = 0; p < a.size(); ++p) lhs += a[p] * gF[p];
+    for (std::size_t k = 0; k < F.size(); ++k) rhs += c[k] * F[k];
+    BOOST_TEST(std::fabs(lhs - rhs) <= 1e-12 * std::fabs(rhs), gc.name << ": " << lhs << " vs " << rhs);
+    for (int ax = 0; ax < 3; ++ax) {
+      if (!map.axis_coupled(ax)) continue;
+      Field f(gc.grid, hotbed::grid::face_location(static_cast<Axis>(ax)), 0.0);
+      map.scatter_faces(ax, a, f);
+      const auto e = f.extent();
+      const int n = gc.grid.cells()[ax];
+      double fs = 0.0;
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (along(k, e, ax) < n) fs += f[k];  // face n of a periodic axis is face 0 again
+      BOOST_TEST(std::fabs(fs / total - 1.0) < 1e-12, gc.name << " faces " << ax << ": " << fs << " vs " << total);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(smoothing_flattens_the_centroid_layering) {
+  const double raw = interior_deviation(trap_layers(KernelType::centroid));
+  const double smoothed = interior_deviation(trap_layers(KernelType::centroid, 2.5e-3));
+  BOOST_TEST_MESSAGE("centroid layering: " << raw << " raw, " << smoothed << " with 2.5 mm smoothing");
+  BOOST_TEST(smoothed < 0.2 * raw);
 }
