@@ -135,6 +135,7 @@ class FixedBedCommand : public Command {
   int run_study(const WallTimer& timer) {
     std::vector<double> tols;
     for (int e = 1; e <= 14; ++e) tols.push_back(std::pow(10.0, -e));
+    require_output_directory(output_, "--output");  // before the study: refuse bad input up front
     const auto rows = fixed_bed::tolerance_study(tols);
     make_directories(output_);
     const std::string csv = output_ + "/fixed_bed_tolerance_study.csv", png = output_ + "/fixed_bed_tolerance_study.png";
@@ -275,8 +276,10 @@ class FixedBedCommand : public Command {
     const double dT = p.inlet_temperature - p.initial_temperature;
 
     // Profiles: semi-analytical at `points` heights; optionally the MOL at its nodes.
+    require_output_directory(output_, "--output");
     make_directories(output_);
-    const std::string csv = output_ + "/" + name + "_profiles.csv", png = output_ + "/" + name + "_profiles.png";
+    const std::string stem = safe_file_stem(name);  // scene text: one safe file-name component
+    const std::string csv = output_ + "/" + stem + "_profiles.csv", png = output_ + "/" + stem + "_profiles.png";
     Figure fig;
     fig.title = name + ": U = " + fmt(p.superficial_velocity, "%.4g") + " m/s, h = " + fmt(p.h, "%.4g") +
                 " W/(m2 K), q = " + fmt(p.heat_production, "%.3g") + " W/m3; solid: gas, dashed: particles";

@@ -10,6 +10,7 @@
 
 #include "app/command.h"
 #include "default_scene.h"
+#include "lib/core/error.h"
 #include "lib/core/registry.h"
 #include "lib/core/scene.h"
 #include "lib/sim/check.h"
@@ -30,14 +31,18 @@ class RunCommand : public Command {
     sub.add_flag("--explain", explain_, "print the pipeline that will run and why, then stop");
     sub.add_flag("--dry-run", dry_run_, "validate and build everything, run nothing");
     sub.add_option("--end-time", end_time_, "simulated end time [s] (overrides time.end)")->check(CLI::PositiveNumber);
-    sub.add_option("--output", output_, "output directory (overrides output.directory)");
+    output_opt_ = sub.add_option("--output", output_, "output directory (overrides output.directory; not empty)");
     sub.add_flag("--no-files", no_files_, "write no output files");
     add_format_option(sub, format_);
   }
   int run(CLI::App&) override {
     Scene scene = file_.empty() ? Scene::from_string(kDefaultScene, "default scene (scenes/default.toml)", sets_)
                                 : Scene::from_file(file_, sets_);
-    const sim::Pipeline pipeline = sim::check_scene(scene);
+    // One validation path with `hotbed scene check`; --end-time gets the same step-count checks.
+    const sim::Pipeline pipeline = sim::check_scene(scene, end_time_, "--end-time");
+    if (output_opt_->count() && output_.empty())
+      throw InputError::at("", 0, "--output", "\"\"", "is empty (the output would go to the file-system root)",
+                           "a directory path, e.g. hotbed-out or . for the current directory; --no-files to write nothing");
     std::ostream& log = format_ == Format::json ? std::cerr : std::cout;
     log << "hotbed run: " << scene.string("scene.name") << " (" << scene.source_name() << ")\n";
     if (explain_) {
@@ -67,6 +72,7 @@ class RunCommand : public Command {
   std::vector<std::string> sets_;
   bool explain_ = false, dry_run_ = false, no_files_ = false;
   double end_time_ = -1.0;
+  CLI::Option* output_opt_ = nullptr;
   Format format_ = Format::text;
 };
 

@@ -12,6 +12,7 @@
 #include "app/command.h"
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
+#include "lib/io/atomic_file.h"
 #include "verification/common/case.h"
 
 namespace hotbed::app {
@@ -60,6 +61,7 @@ class VerifyCommand : public Command {
       for (const auto& n : reg.names())
         if (category_.empty() || reg.create(n)->category() == category_) selected.push_back(n);
     if (selected.empty()) throw InputError("verify: name a case (see 'hotbed verify list') or use --all");
+    if (!no_files_) require_output_directory(report_, "--report");
     verification::VerifyOptions opt;
     opt.output_dir = report_;
     opt.levels = levels_;

@@ -41,6 +41,25 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   f.commit();
 }
 
+std::string safe_file_stem(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (unsigned char c : text) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '-';
+    out.push_back(ok ? static_cast<char>(c) : '_');
+  }
+  if (out.empty()) return "_";
+  if (out[0] == '.') out[0] = '_';  // no hidden files, never "." or ".."
+  return out;
+}
+
+void require_output_directory(const std::string& dir, const std::string& option) {
+  if (dir.empty())
+    throw InputError::at("", 0, option, "\"\"", "is empty (the output would go to the file-system root)",
+                         "a directory path, e.g. out, or . for the current directory");
+}
+
 void make_directories(const std::string& dir) {
   if (dir.empty()) return;
   std::error_code ec;

@@ -34,6 +34,15 @@ class AtomicFile {
 /// Write a whole file atomically.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// A safe single file-name component from user text (a scene name, ...): keeps [A-Za-z0-9._-],
+/// replaces every other byte with '_' and a leading '.' with '_'; never empty, never "." or "..".
+/// Use it wherever scene text becomes part of a file name, so no name escapes its directory.
+std::string safe_file_stem(const std::string& text);
+
+/// Throws InputError naming `option` (a scene key or a command-line option) if `dir` is empty:
+/// an empty output directory would put files at the file-system root.
+void require_output_directory(const std::string& dir, const std::string& option);
+
 /// Create a directory and its parents (like mkdir -p); throws InputError on failure.
 void make_directories(const std::string& dir);
 

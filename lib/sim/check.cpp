@@ -1,13 +1,58 @@
 #include "lib/sim/check.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdio>
 
+#include "lib/core/error.h"
 #include "lib/core/particle_classes.h"
 #include "lib/core/scene.h"
 
 namespace hotbed::sim {
+namespace {
 
-Pipeline check_scene(const Scene& scene) {
+std::string g(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+/// Errors for time.end name the scene file and line (Scene::error); a command-line override names
+/// the option.
+[[noreturn]] void end_error(const Scene& scene, const std::string& key, double end, const std::string& problem,
+                            const std::string& allowed) {
+  if (key == "time.end") throw scene.error(key, problem, allowed);
+  throw InputError::at("", 0, key, g(end) + " s", problem, allowed);
+}
+
+}  // namespace
+
+long outer_step_count(const Scene& scene, const Pipeline& pipeline, double end, const std::string& key) {
+  const bool gas = pipeline.gas();
+  const std::string dt_key = gas ? "time.dt_gas" : "time.dt_dem";
+  const double dt = scene.real(dt_key);
+  const std::string step = "the outer step " + dt_key + " = " + g(dt) + " s";
+  if (!std::isfinite(end) || !(end > 0.0))
+    end_error(scene, key, end, "the end time must be finite and > 0", "> 0 s, a whole number of steps of " + g(dt) + " s");
+  const double n = end / dt;
+  // LONG_MAX as a double rounds up to 2^63; anything at or above it does not fit.
+  if (!std::isfinite(n) || n >= static_cast<double>(LONG_MAX))
+    end_error(scene, key, end,
+              "needs " + g(n) + " steps of " + step + ", more than the largest step count " + std::to_string(LONG_MAX),
+              "time.end / " + dt_key + " <= " + std::to_string(LONG_MAX));
+  if (n < 1.0 - 1e-9)
+    end_error(scene, key, end, "is shorter than one step (" + step + ")", ">= " + g(dt) + " s");
+  const double whole = std::round(n);
+  if (std::fabs(n - whole) > 1e-9 * n) {
+    const double lo = std::floor(n), hi = std::ceil(n);
+    end_error(scene, key, end,
+              "is not a whole number of steps (" + g(n) + " steps of " + step + ")",
+              "a multiple of " + g(dt) + " s, e.g. " + (lo >= 1.0 ? g(lo * dt) + " s or " : std::string()) + g(hi * dt) + " s");
+  }
+  return static_cast<long>(whole);
+}
+
+Pipeline check_scene(const Scene& scene, double end_time, const std::string& end_key) {
   Pipeline p = Pipeline::from_scene(scene);
   if (p.particles()) particle_classes(scene);
   if (p.gas() && p.moving()) {
@@ -18,6 +63,11 @@ Pipeline check_scene(const Scene& scene) {
                                            std::to_string(ratio) + ")",
                         "dt_dem = dt_gas / n for a whole number n");
   }
+  if (end_time >= 0.0) outer_step_count(scene, p, end_time, end_key);
+  else outer_step_count(scene, p, scene.real("time.end"), "time.end");
+  if (scene.string("output.directory").empty())
+    throw scene.error("output.directory", "is empty (the output would go to the file-system root)",
+                      "a directory path, e.g. \"hotbed-out\" or \".\" for the current directory");
   return p;
 }
 

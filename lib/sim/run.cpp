@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -22,6 +23,39 @@ std::string numbered(const std::string& stem, int k, const std::string& ext) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "_%05d", k);
   return stem + buf + ext;
+}
+
+/// True for "<stem>_<5 or more digits><ext>", the names numbered() makes.
+bool is_numbered(const std::string& name, const std::string& stem, const std::string& ext) {
+  const std::string pre = stem + "_";
+  if (name.size() < pre.size() + 5 + ext.size() || name.compare(0, pre.size(), pre) != 0 ||
+      name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+    return false;
+  for (size_t i = pre.size(); i < name.size() - ext.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return false;
+  return true;
+}
+
+/// Remove the snapshots an earlier run left in `dir` (particles_NNNNN.vtp, gas_NNNNN.vtr and their
+/// collections particles.pvd, gas.pvd; regular files only), so the new series is not mixed with
+/// stale files and no collection points at removed ones. Nothing else is touched.
+void remove_stale_snapshots(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code ec2;
+    if ((is_numbered(name, "particles", ".vtp") || is_numbered(name, "gas", ".vtr") || name == "particles.pvd" ||
+         name == "gas.pvd") &&
+        it->is_regular_file(ec2))
+      stale.push_back(it->path());
+  }
+  for (const auto& f : stale) {
+    std::error_code ec3;
+    fs::remove(f, ec3);
+    if (ec3) throw InputError("cannot remove the stale snapshot '" + f.string() + "' from an earlier run: " + ec3.message());
+  }
 }
 
 struct ParticleOutput {
@@ -108,6 +142,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     *log << "note: gas and particles do not interact in this run (no porosity, drag or heat-exchange effect is named)\n";
 
   if (files) {
+    require_output_directory(dir, opt.output_dir.empty() ? "output.directory" : "--output");
     make_directories(dir);
     write_file_atomic(dir + "/scene.toml", "# scene as run (after --set overrides): " + scene.source_name() + "\n" +
                                                scene.to_toml() + "\n");
@@ -188,6 +223,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
 
   Progress progress(scene.boolean("output.progress") ? log : nullptr, end);
   int snapshot = 0;
+  if (vtk) remove_stale_snapshots(dir);
   record(snapshot++);
   for (long s = 1; s <= steps; ++s) {
     sim.step();
