@@ -79,9 +79,10 @@ class Porosity : public Effect {
         std::ostringstream os;
         os << "run stopped at t = " << s.clock.time << " s (step " << s.clock.step << "): porosity eps_g = " << eps
            << " in cell (" << i << ", " << j << ", " << k << ") with kernel " << kernel_
-           << ": the particles mapped there hold more solid than the cell's volume. Use larger cells (grid.cells), "
-              "a smoother kernel (coupling.kernel = \"trilinear\" or \"satellite\"), or check the DEM for excessive "
-              "overlaps (a smaller time.dt_dem)";
+           << ": the particles mapped there hold more solid than the cell's volume. Use larger cells (grid.cells; "
+              "a cell should hold a few particles), spread each particle over several cells (coupling.kernel = "
+              "\"satellite\", or coupling.smoothing_length of about one particle diameter), or check the DEM for "
+              "excessive overlaps (a smaller time.dt_dem)";
         throw CheckFailed(os.str());
       }
       G.eps[c] = std::min(eps, 1.0);

@@ -165,3 +165,85 @@ BOOST_AUTO_TEST_CASE(a_particle_leaving_the_gas_stops_the_run) {
   }
   BOOST_TEST(stopped);
 }
+
+// Every closure policy at the edge of validity: one particle alone in a cell (eps -> 1, above
+// Beetstra's declared 0.9). strict stops at the first step naming the closure, the input and its
+// range; warn runs and counts every call outside; clamp runs, counts, and evaluates at eps = 0.9
+// (so its drag differs from warn's).
+BOOST_AUTO_TEST_CASE(closure_validity_policies_at_eps_near_one) {
+  auto scene = [](const std::string& policy) {
+    std::ostringstream extra;
+    extra << "[gas]\ndensity = 1.2\nviscosity = 1.8e-5\n[particles]\ndiameter = 1.0e-3\ndensity = 2500.0\n"
+          << "[arrangement]\ntype = \"lattice\"\ncount = 1\nspacing = 1.0e-3\njitter = 0.0\nregion_min = [0.0035, 0.0035, 0.004]\n"
+          << "[closures]\ndrag = \"beetstra_2007\"\nvalidity_policy = \"" << policy << "\"\n"
+          << "[time]\ndt_gas = 1e-3\ndt_dem = 1e-4\nend = 0.01\n";
+    return box("\"gas_flow\", \"gravity\", \"porosity\", \"drag\", \"particle_motion\"", extra.str());
+  };
+  {
+    CoupledRun strict(scene("strict"), "hard_strict");
+    bool refused = false;
+    try {
+      strict.sim->step();
+    } catch (const hotbed::InputError& e) {
+      refused = true;
+      const std::string m = e.what();
+      BOOST_TEST(m.find("beetstra_2007") != std::string::npos);
+      BOOST_TEST(m.find("eps = ") != std::string::npos);
+      BOOST_TEST(m.find("[0.4, 0.9]") != std::string::npos);
+    }
+    BOOST_TEST(refused);
+  }
+  CoupledRun warn(scene("warn"), "hard_warn"), clamp(scene("clamp"), "hard_clamp");
+  for (int k = 0; k < 10; ++k) {
+    warn.sim->step();
+    clamp.sim->step();
+  }
+  const hotbed::Json rw = warn.sim->report(), rc = clamp.sim->report();
+  BOOST_TEST(rw.find("drag")->find("out_of_range")->number() == 10.0);
+  BOOST_TEST(rc.find("drag")->find("out_of_range")->number() == 10.0);
+  const double vw = warn.sim->state().particles->dem->particles().velocity[0].z;
+  const double vc = clamp.sim->state().particles->dem->particles().velocity[0].z;
+  BOOST_TEST(std::isfinite(vw));
+  BOOST_TEST(vw != vc);  // clamping changed the drag: the policy does what it says
+}
+
+// Cells smaller than a particle (d = 1 mm in 0.4 mm cells): the centroid kernel puts a whole
+// particle into one cell of a sixth of its volume, so the run is refused before the first step
+// naming the porosity, the cell and the kernel; the satellite and trilinear kernels spread the
+// particle over several cells and either run with eps in (0, 1] or are refused the same way.
+BOOST_AUTO_TEST_CASE(cells_smaller_than_a_particle) {
+  auto scene = [](const std::string& kernel) {
+    std::ostringstream s;
+    s << "[scene]\nname = \"hard_small_cells\"\n[domain]\nsize = [0.004, 0.004, 0.004]\n[grid]\ncells = [10, 10, 10]\n"
+      << "[physics]\neffects = [\"gas_flow\", \"porosity\", \"drag\"]\n[gas]\ndensity = 1.2\nviscosity = 1.8e-5\n"
+      << "[particles]\ndiameter = 1.0e-3\ndensity = 2500.0\n"
+      << "[arrangement]\ntype = \"lattice\"\ncount = 8\nspacing = 2.0e-3\njitter = 0.0\n"
+      << "[coupling]\nkernel = \"" << kernel << "\"\n[time]\ndt_gas = 1e-4\nend = 1e-3\n";
+    for (const char* side : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
+      s << "[boundary." << side << "]\ntype = \"no_slip\"\n";
+    return s.str();
+  };
+  bool refused = false;
+  try {
+    CoupledRun run(scene("centroid"), "hard_small_cells_centroid");
+  } catch (const hotbed::CheckFailed& e) {
+    refused = true;
+    const std::string m = e.what();
+    BOOST_TEST(m.find("porosity eps_g = ") != std::string::npos);
+    BOOST_TEST(m.find("kernel centroid") != std::string::npos);
+  }
+  BOOST_TEST(refused);
+  for (const std::string k : {"trilinear", "satellite"}) {
+    try {
+      CoupledRun run(scene(k), "hard_small_cells");
+      for (int s = 0; s < 5; ++s) run.sim->step();
+      BOOST_TEST(run.sim->state().gas->eps.min() > 0.0);
+      BOOST_TEST(run.sim->state().gas->eps.max() <= 1.0);
+      BOOST_TEST_MESSAGE("cells of 0.4 d, " << k << ": runs, eps in [" << run.sim->state().gas->eps.min() << ", "
+                                            << run.sim->state().gas->eps.max() << "]");
+    } catch (const hotbed::CheckFailed& e) {
+      BOOST_TEST(std::string(e.what()).find("porosity eps_g = ") != std::string::npos);
+      BOOST_TEST_MESSAGE("cells of 0.4 d, " << k << ": refused: " << e.what());
+    }
+  }
+}
