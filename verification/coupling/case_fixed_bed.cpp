@@ -2,7 +2,7 @@
 //
 // A fixed bed of 3.95 mm particles on a 4 mm simple cubic lattice (eps = 0.49579; paper Tables 1-2,
 // water-like "gas"), initially at 273 K, heated by gas entering at 373 K with a superficial
-// velocity U (the paper gives none: errata 7; 0.01 m/s, and 0.005 and 0.02 m/s in the full run),
+// velocity U (the paper gives none: docs/paper_notes.md item 7; 0.01 m/s, and 0.005 and 0.02 m/s in the full run),
 // without and with a uniform heat production (1e7 W/m^3 of particle, paper Figs. 1-2). 4 mm
 // cells, gas dt 2e-3 s (paper). Effects: gas_flow, porosity, gas_energy, particle_energy,
 // interphase_heat (+ heat_production) — no particle_motion, so no contact search and no DEM step.
