@@ -205,7 +205,6 @@ void ParticleGridMap::set_smoothing(double length) {
 
 void ParticleGridMap::smooth(grid::Field& f, int fa) const {
   if (passes_ == 0) return;
-  const auto e = f.extent();
   const double nu = 0.125;
   // active range of each axis on this lattice
   int lo[3], hi[3];
@@ -243,7 +242,6 @@ void ParticleGridMap::smooth(grid::Field& f, int fa) const {
           f(i, j, k) = g(i, j, k) + nu * flux;
         }
   }
-  (void)e;
 }
 
 void ParticleGridMap::scatter_cells(const std::vector<double>& value, grid::Field& out) const {

@@ -142,7 +142,6 @@ class StencilIc0 {
       lo_start_[static_cast<std::size_t>(j) + 1] = static_cast<int>(lo_idx_.size());
       up_start_[static_cast<std::size_t>(j) + 1] = static_cast<int>(up_idx_.size());
     }
-    d_.assign(static_cast<std::size_t>(n), 0.0);
     inv_d_.assign(static_cast<std::size_t>(n), 0.0);
     std::vector<double> up_sum(static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index j = 0; j < n; ++j)
@@ -157,7 +156,6 @@ class StencilIc0 {
         d -= (aij * aij + kTau * aij * (up_sum[static_cast<std::size_t>(j)] - aij)) * inv_d_[j];
       }
       if (!(d > kSafety * a)) d = a > 0.0 ? a : 1.0;
-      d_[static_cast<std::size_t>(i)] = d;
       inv_d_[static_cast<std::size_t>(i)] = 1.0 / d;
     }
     return *this;
@@ -188,7 +186,7 @@ class StencilIc0 {
  private:
   static constexpr double kTau = 0.97, kSafety = 0.25;  // Bridson's MIC(0) parameters
   std::vector<int> lo_start_, up_start_, lo_idx_, up_idx_;
-  std::vector<double> lo_val_, up_val_, d_, inv_d_;
+  std::vector<double> lo_val_, up_val_, inv_d_;
 };
 
 }  // namespace

@@ -136,6 +136,7 @@ Simulation::Simulation(const Scene& scene, const Pipeline& pipeline, std::ostrea
     s.x.power.assign(ps.size(), 0.0);
   }
 
+  need_slip_ = s.gas && (pipeline.has("drag") || pipeline.has("interphase_heat"));
   // ---- the effects, each set up from its own part of the scene ----
   effects_ = pipeline.instantiate();
   for (auto& e : effects_) {
@@ -173,7 +174,7 @@ void Simulation::step() {
         }
         for (std::size_t i = 0; i < ps.size(); ++i) s.x.volume[i] = ps.volume(i);
       }
-      if (s.gas) {  // gas velocity at the particles, level n (Re for the closures)
+      if (need_slip_) {  // gas velocity at the particles, level n (Re for the drag and Nusselt closures)
         std::vector<double> c;
         for (int a = 0; a < 3; ++a) {
           s.map->gather_faces(a, s.gas->flow->velocity()[static_cast<grid::Axis>(a)], c);

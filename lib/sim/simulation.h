@@ -90,6 +90,7 @@ class Simulation {
   std::unique_ptr<closures::ValidityMonitor> monitor_;
   State state_;
   double initial_heat_ = 0.0;
+  bool need_slip_ = false;  ///< an effect uses the gas velocity at the particles (drag, interphase_heat)
 };
 
 struct RunOptions {

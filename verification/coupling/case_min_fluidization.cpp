@@ -1,6 +1,6 @@
 // coupling_min_fluidization: a slowly ramped gas flow through a poured, settled bed of the paper's
 // particles: the pressure drop levels off at the bed weight, and u_mf read off the curve lies
-// near the paper's 0.262 m/s (Ergun at eps_mf = 0.40, errata 12).
+// near the paper's 0.262 m/s (Ergun at eps_mf = 0.40, docs/paper_notes.md item 12).
 //
 // 1. Pour: the particles of the paper's H0/W = 0.5 bed (0.995 mm, 667 kg/m^3; quick: the bed
 //    0.02 m wide, 9,306 particles; full: 0.08 m, 37,225) are placed by random sequential addition
@@ -81,11 +81,7 @@ class MinFluidizationCase : public VerificationCase {
     make_directories(dir);
     const std::string csv = dir + "/poured_bed.csv";
     dem::write_csv(packed, csv);
-    // bed height: 99 % of the particles below it; solids fraction of the bed below it
-    std::vector<double> z;
-    for (const auto& p : packed.position) z.push_back(p[2] + 0.4975e-3);
-    std::nth_element(z.begin(), z.begin() + static_cast<long>(0.99 * z.size()), z.end());
-    top = z[static_cast<std::size_t>(0.99 * z.size())];
+    top = sim::bed_height_99(pour.sim->state());  // solids fraction of the bed below it
     const double solids = vol / (W * 0.01 * top);
     const double pour_s = t_pour.seconds();
     // ---- 2. ramp ----
