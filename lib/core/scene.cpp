@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 #include <toml++/toml.h>
 
 namespace hotbed {
@@ -188,6 +190,8 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 Scene::~Scene() = default;
 
+static std::string node_text(const toml::node& n);
+
 static std::string describe_parse_error(const toml::parse_error& e, const std::string& name) {
   std::ostringstream os;
   os << name << ':' << e.source().begin.line << ':' << e.source().begin.column
@@ -204,17 +208,112 @@ Scene Scene::from_string(const std::string& text, const std::string& name,
   } catch (const toml::parse_error& e) {
     throw InputError(describe_parse_error(e, name));
   }
+  if (const toml::node* b = s.node("scene.base"))
+    throw InputError::at(name, static_cast<long>(b->source().begin.line), "scene.base", node_text(*b),
+                         "a scene held in memory cannot name a base file", "load it with Scene::from_file");
   for (const auto& o : overrides) s.apply_override(o);
   s.validate();
   return s;
 }
 
-Scene Scene::from_file(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+
+constexpr std::uintmax_t kMaxSceneBytes = 1u << 20;  // 1 MiB: a scene is a page of keys, not data
+constexpr int kMaxBaseDepth = 8;
+
+/// The text of a scene file: a regular file (not a directory or device) of at most 1 MiB.
+std::string read_scene_text(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st))
+    throw InputError(path + ": cannot open scene file (does it exist and is it readable?)");
+  if (!fs::is_regular_file(st))
+    throw InputError(path + ": a scene must be a regular file (this is " +
+                     (fs::is_directory(st) ? std::string("a directory") : std::string("a device, pipe or socket")) + ")");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxSceneBytes)
+    throw InputError(path + ": scene file is " + std::to_string(size) + " bytes; the limit is " +
+                     std::to_string(kMaxSceneBytes) + " bytes (1 MiB). Particle data belongs in a CSV file "
+                     "(arrangement.type = \"csv\")");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open scene file (does it exist and is it readable?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return from_string(ss.str(), path, overrides);
+  std::string text(static_cast<size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.gcount() != static_cast<std::streamsize>(text.size()))
+    throw InputError(path + ": could not read the whole scene file");
+  return text;
+}
+
+/// Move every value of `over` into `into`; tables merge key by key, anything else replaces.
+/// Moving keeps each node's source (file and line) for messages.
+void merge_into(toml::table& into, toml::table&& over) {
+  for (auto&& [key, node] : over) {
+    toml::node* mine = into.get(key);
+    if (mine && mine->is_table() && node.is_table())
+      merge_into(*mine->as_table(), std::move(*node.as_table()));
+    else if (node.is_table())
+      into.insert_or_assign(key, std::move(*node.as_table()));
+    else if (node.is_array())
+      into.insert_or_assign(key, std::move(*node.as_array()));
+    else
+      node.visit([&](auto&& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (!std::is_same_v<T, toml::table> && !std::is_same_v<T, toml::array>)
+          into.insert_or_assign(key, std::move(v));
+      });
+  }
+}
+
+/// Parse `path` and, if it names `scene.base`, the chain of base files under it (paths relative
+/// to the file that names them). Keys of a file override those of its base.
+toml::table parse_with_bases(const std::string& path, std::vector<std::string>& chain) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string canon = fs::weakly_canonical(path, ec).string();
+  for (const auto& c : chain)
+    if (c == canon) throw InputError(path + ": scene.base makes a cycle (this file is its own base, directly or through others)");
+  if (static_cast<int>(chain.size()) >= kMaxBaseDepth)
+    throw InputError(path + ": scene.base chains are limited to " + std::to_string(kMaxBaseDepth) + " files");
+  chain.push_back(canon);
+  const std::string text = read_scene_text(path);
+  toml::table t;
+  try {
+    t = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(describe_parse_error(e, path));
+  }
+  toml::table* sc = t["scene"].as_table();
+  toml::node* b = sc ? sc->get("base") : nullptr;
+  if (!b) return t;
+  if (!b->is_string())
+    throw InputError::at(path, static_cast<long>(b->source().begin.line), "scene.base", "(not a string)",
+                         "scene.base must be a file name", "a string, e.g. base = \"base.toml\" (relative to this file)");
+  const std::string rel = *b->value<std::string>();
+  if (rel.empty())
+    throw InputError::at(path, static_cast<long>(b->source().begin.line), "scene.base", "\"\"",
+                         "scene.base is empty", "the base scene's file name, relative to this file");
+  const fs::path base_path = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(path).parent_path() / rel;
+  if (!fs::exists(base_path, ec))
+    throw InputError::at(path, static_cast<long>(b->source().begin.line), "scene.base", "\"" + rel + "\"",
+                         "the base scene '" + base_path.string() + "' does not exist", "a scene file, relative to this file");
+  toml::table base = parse_with_bases(base_path.string(), chain);
+  sc->erase("base");
+  merge_into(base, std::move(t));
+  return base;
+}
+
+}  // namespace
+
+Scene Scene::from_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::vector<std::string> chain;
+  toml::table merged = parse_with_bases(path, chain);
+  Scene s;
+  s.name_ = path;
+  *s.root_ = std::move(merged);
+  for (const auto& o : overrides) s.apply_override(o);
+  s.validate();
+  return s;
 }
 
 void Scene::apply_override(const std::string& assignment) {
@@ -228,6 +327,9 @@ void Scene::apply_override(const std::string& assignment) {
   };
   trim(key);
   trim(value);
+  if (key == "scene.base")
+    throw InputError::at("command line", 0, key, value, "scene.base can only be given in a scene file",
+                         "name the base in the file; --set changes single keys");
   const KeySpec* spec = SceneSchema::instance().find(key);
   if (!spec) {
     std::string hint;
@@ -268,6 +370,7 @@ std::string Scene::where(const std::string& path, long* line) const {
   }
   const toml::node* n = node(path);
   *line = n ? static_cast<long>(n->source().begin.line) : 0;
+  if (n && n->source().path && !n->source().path->empty()) return *n->source().path;  // a base file's key
   return name_;
 }
 

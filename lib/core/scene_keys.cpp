@@ -13,6 +13,7 @@ bool declare_core_keys() {
   auto& S = SceneSchema::instance();
   const Range pos = Range::positive(), nonneg = Range::non_negative();
   S.add({.path = "scene.name", .type = KeyType::string, .help = "short name, used in output file names and figure titles", .default_toml = "\"scene\""});
+  S.add({.path = "scene.base", .type = KeyType::string, .help = "a scene file this one builds on (relative to this file): its keys apply unless this file sets them; tables merge key by key, arrays are replaced whole", .default_toml = "\"\""});
   S.add({.path = "scene.description", .type = KeyType::string, .help = "free text describing the scene", .default_toml = "\"\""});
 
   S.add({.path = "domain.size", .type = KeyType::real_array, .unit = "m", .help = "box extent [Lx, Ly, Lz]; z is vertical (gravity along -z by default)", .default_toml = "[0.08, 0.01, 0.4]", .range = pos, .array_length = 3});
@@ -66,6 +67,7 @@ bool declare_core_keys() {
 
   S.add({.path = "output.directory", .type = KeyType::string, .help = "directory for all output of a run (created if missing)", .default_toml = "\"hotbed-out\""});
   S.add({.path = "output.interval", .type = KeyType::real, .unit = "s", .help = "simulated time between snapshots (CSV, VTK)", .default_toml = "0.05", .range = pos});
+  S.add({.path = "output.vtk_interval", .type = KeyType::real, .unit = "s", .help = "simulated time between VTK snapshots, a whole multiple of output.interval (absent: output.interval)", .range = pos});
   S.add({.path = "output.vtk", .type = KeyType::boolean, .help = "write ParaView-readable VTK files (particles and gas grid)", .default_toml = "true"});
   S.add({.path = "output.csv", .type = KeyType::boolean, .help = "write CSV time series and profiles", .default_toml = "true"});
   S.add({.path = "output.figures", .type = KeyType::boolean, .help = "render gnuplot PNG figures at the end of the run", .default_toml = "true"});
