@@ -65,6 +65,17 @@ Pipeline check_scene(const Scene& scene, double end_time, const std::string& end
   }
   if (end_time >= 0.0) outer_step_count(scene, p, end_time, end_key);
   else outer_step_count(scene, p, scene.real("time.end"), "time.end");
+  if (scene.has("output.vtk_interval")) {
+    const double r = scene.real("output.vtk_interval") / scene.real("output.interval");
+    if (r < 1.0 - 1e-9 || std::fabs(r - std::round(r)) > 1e-6 * r)
+      throw scene.error("output.vtk_interval", "is not a whole multiple of output.interval = " + g(scene.real("output.interval")) + " s",
+                        "k * output.interval for a whole number k >= 1");
+  }
+  {
+    const auto aw = scene.reals("statistics.average_window"), pw = scene.reals("statistics.pdf_window");
+    if (!(aw[1] > aw[0])) throw scene.error("statistics.average_window", "the window ends before it starts", "[from, to] with from < to");
+    if (!(pw[1] > pw[0])) throw scene.error("statistics.pdf_window", "the window ends before it starts", "[from, to] with from < to");
+  }
   if (scene.string("output.directory").empty())
     throw scene.error("output.directory", "is empty (the output would go to the file-system root)",
                       "a directory path, e.g. \"hotbed-out\" or \".\" for the current directory");

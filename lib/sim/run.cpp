@@ -15,6 +15,7 @@
 #include "lib/sim/diagnostics.h"
 #include "lib/sim/progress.h"
 #include "lib/sim/simulation.h"
+#include "lib/sim/statistics.h"
 
 namespace hotbed::sim {
 namespace {
@@ -131,6 +132,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   const bool files = opt.write_files;
   const bool vtk = files && scene.boolean("output.vtk");
   const double interval = scene.real("output.interval");
+  const double vtk_interval = scene.has("output.vtk_interval") ? scene.real("output.vtk_interval") : interval;
 
   Simulation sim(scene, pipeline, log);
   const State& st = sim.state();
@@ -150,6 +152,25 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   const double dt = sim.dt();
   const long steps = static_cast<long>(std::llround(end / dt));
   const long steps_per_output = std::max(1L, static_cast<long>(std::llround(interval / dt)));
+  const long steps_per_vtk = std::max(1L, static_cast<long>(std::llround(vtk_interval / dt)));
+  BedStatistics stats(scene, st, end);
+  const bool classes = dem && !stats.class_names().empty() && tp;
+  std::vector<double> snap_times = scene.reals("statistics.snapshot_times");
+  std::sort(snap_times.begin(), snap_times.end());
+  size_t next_snap = 0;
+  Json snapshots = Json::array();
+  auto write_snapshot = [&](const std::string& label) {
+    if (!files) return;
+    const std::string stem = "snapshot_" + label;
+    if (dem) write_file_atomic(dir + "/" + stem + "_particles.csv", particle_snapshot_csv(st, sim.time()));
+    if (gas) write_file_atomic(dir + "/" + stem + "_gas.csv", gas_snapshot_csv(st, sim.time()));
+    Json j = Json::object();
+    j["label"] = label;
+    j["time_s"] = sim.time();
+    if (dem) j["particles"] = stem + "_particles.csv";
+    if (gas) j["gas"] = stem + "_gas.csv";
+    snapshots.push_back(j);
+  };
 
   ParticleOutput pout{dir, {}};
   GasOutput gout{dir, {}};
@@ -160,10 +181,12 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   if (voidage) ts << ",bed_voidage,bed_height_99_m";
   if (energy) ts << ",T_g_mean_K,T_g_outlet_K";
   if (tp) ts << ",T_p_mean_K,T_p_std_K";
+  if (classes)
+    for (const auto& c : stats.class_names()) ts << ",T_p_mean_" << safe_file_stem(c) << "_K,T_p_std_" << safe_file_stem(c) << "_K";
   if (balance) ts << ",heat_content_J,heat_in_boundary_J,heat_produced_J,energy_residual_relative";
   ts << "\n";
   std::vector<double> t_s, ke_s, h_s, dp_s, tg_s, tpm_s, tps_s, eps_s, res_s;
-  auto record = [&](int k) {
+  auto record = [&](int k, bool with_vtk) {
     const double time = sim.time();
     char buf[360];
     std::snprintf(buf, sizeof buf, "%.6g", time);
@@ -178,7 +201,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
       ke_s.push_back(d.kinetic_translational + d.kinetic_rotational);
       h_s.push_back(d.bed_height);
     }
-    if (dem && vtk) pout.write(*st.particles->dem, k);
+    if (dem && vtk && with_vtk) pout.write(*st.particles->dem, k);
     if (gas) {
       const auto d = st.gas->flow->diagnostics();
       const double dp = pressure_drop(st);  // inlet face to the top cell
@@ -186,7 +209,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
                     d.max_divergence, d.max_velocity, dp);
       ts << buf;
       dp_s.push_back(dp);
-      if (vtk) gout.write(*st.gas->flow, energy ? &st.gas->T : nullptr, st.gas->eps, k);
+      if (vtk && with_vtk) gout.write(*st.gas->flow, energy ? &st.gas->T : nullptr, st.gas->eps, k);
     }
     if (voidage) {
       double H = 0.0;
@@ -212,6 +235,28 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
       tpm_s.push_back(m);
       tps_s.push_back(sd);
     }
+    if (classes) {
+      const auto& ps = st.particles->dem->particles();
+      const size_t nc = stats.class_names().size();
+      std::vector<double> sum(nc, 0.0), sum2(nc, 0.0);
+      std::vector<long> cnt(nc, 0);
+      for (size_t i = 0; i < ps.size(); ++i) {
+        const size_t c = static_cast<size_t>(ps.class_index[i]);
+        sum[c] += ps.temperature[i];
+        ++cnt[c];
+      }
+      for (size_t i = 0; i < ps.size(); ++i) {
+        const size_t c = static_cast<size_t>(ps.class_index[i]);
+        const double d = ps.temperature[i] - sum[c] / static_cast<double>(cnt[c]);
+        sum2[c] += d * d;
+      }
+      for (size_t c = 0; c < nc; ++c) {
+        const double m = cnt[c] ? sum[c] / static_cast<double>(cnt[c]) : NAN;
+        const double sd = cnt[c] ? std::sqrt(sum2[c] / static_cast<double>(cnt[c])) : NAN;
+        std::snprintf(buf, sizeof buf, ",%.9g,%.6g", m, sd);
+        ts << buf;
+      }
+    }
     if (balance) {
       const auto b = sim.energy_balance();
       std::snprintf(buf, sizeof buf, ",%.12g,%.9g,%.9g,%.3g", b.current, b.boundary_in, b.production, b.relative);
@@ -224,11 +269,20 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   Progress progress(scene.boolean("output.progress") ? log : nullptr, end);
   int snapshot = 0;
   if (vtk) remove_stale_snapshots(dir);
-  record(snapshot++);
+  record(snapshot++, true);
+  stats.sample(st, sim.time());
+  auto snap_label = [](double t) {
+    char b[32];
+    std::snprintf(b, sizeof b, "t%08.4f", t);
+    return std::string(b);
+  };
+  while (next_snap < snap_times.size() && snap_times[next_snap] <= sim.time() + 0.5 * dt) write_snapshot(snap_label(snap_times[next_snap++]));
   for (long s = 1; s <= steps; ++s) {
     sim.step();
+    stats.sample(st, sim.time());
+    while (next_snap < snap_times.size() && snap_times[next_snap] <= sim.time() + 0.5 * dt) write_snapshot(snap_label(snap_times[next_snap++]));
     if (s % steps_per_output == 0 || s == steps) {
-      record(snapshot++);
+      record(snapshot++, s % steps_per_vtk == 0 || s == steps);
       std::string status;
       char buf[160];
       if (moving) {
@@ -252,6 +306,7 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     }
   }
   progress.finish(sim.time());
+  write_snapshot("end");
 
   Json summary = Json::object();
   summary["scene"] = scene.source_name();
@@ -289,6 +344,8 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     summary["T_p_std_K"] = tps_s.back();
   }
   if (balance) summary["energy_balance"] = sim.energy_balance().to_json();
+  summary["statistics"] = stats.to_json();
+  if (files) summary["snapshots"] = snapshots;
   if (pipeline.has("drag")) {
     Json m = Json::object();
     m["drag_impulse_on_particles_N_s"] = std::vector<double>(st.total.drag_to_particles.begin(), st.total.drag_to_particles.end());
@@ -302,6 +359,8 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
     summary["output_directory"] = dir;
     if (scene.boolean("output.csv")) {
       write_file_atomic(dir + "/timeseries.csv", ts.str());
+      if (stats.has_temperature()) write_file_atomic(dir + "/temperature_pdf.csv", stats.pdf_csv());
+      if (stats.has_velocity()) write_file_atomic(dir + "/particle_velocity_profile.csv", stats.velocity_profile_csv());
       if (gas) {
         // Axial profiles (plane averages) and the vertical velocity across the width at mid-height.
         const grid::Grid& g = st.gas->grid;
