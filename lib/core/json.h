@@ -1,4 +1,5 @@
-// hotbed — a small JSON value for `--format json` output (writing only; hotbed reads TOML).
+// hotbed — a small JSON value for `--format json` output, and a reader for the JSON hotbed itself
+// writes (summary.json of a run, read back by `hotbed paper`); scenes are TOML.
 //
 // Objects keep insertion order so output is stable and readable. Non-finite numbers are written
 // as null (JSON has no NaN/Inf) — callers that can produce them should report that separately.
@@ -49,6 +50,12 @@ class Json {
   bool boolean() const { return b_; }
   const std::vector<Json>& items() const { return a_; }
   const std::vector<std::pair<std::string, Json>>& members() const { return o_; }
+
+  /// Parse JSON text (RFC 8259; numbers as double, null for "null"). Throws InputError naming
+  /// `origin` and the byte offset of the first problem.
+  static Json parse(const std::string& text, const std::string& origin = "JSON text");
+  /// Member by dotted path ("statistics.bed_voidage.mean"); nullptr if any part is missing.
+  const Json* at_path(const std::string& path) const;
 
   /// Serialise; indent < 0 gives one line.
   std::string dump(int indent = 2) const;

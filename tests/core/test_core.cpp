@@ -112,6 +112,27 @@ BOOST_AUTO_TEST_CASE(json_output) {
   BOOST_TEST(j.dump(-1) == R"({"a":1,"b":0.5,"s":"x\"y\n","v":[1,2],"nan":null})");
 }
 
+BOOST_AUTO_TEST_CASE(json_read_back) {
+  // What dump() writes, parse() reads back to the same text; hand-written JSON with every kind.
+  Json j = Json::object();
+  j["a"] = 1;
+  j["b"] = -2.5e-7;
+  j["s"] = "x\"y\n\\ \u00e9";
+  j["v"] = std::vector<double>{1.0, 2.0};
+  j["o"]["t"] = true;
+  j["o"]["n"] = Json();
+  const Json r = Json::parse(j.dump(2), "test");
+  BOOST_TEST(r.dump(-1) == j.dump(-1));
+  BOOST_TEST(r.at_path("o.t")->boolean());
+  BOOST_TEST(r.at_path("b")->number() == -2.5e-7);
+  BOOST_TEST(r.at_path("o.missing") == nullptr);
+  BOOST_TEST(Json::parse(R"( {"k": [1, {"z": "\u0041"}], "e": []} )").at_path("k")->items()[1].find("z")->str() == "A");
+  for (const char* bad : {"{", "[1,]", "{\"a\" 1}", "tru", "\"open", "1 2", "{\"a\":1,}"})
+    BOOST_CHECK_EXCEPTION(Json::parse(bad, "bad.json"), InputError, [](const InputError& e) {
+      return std::string(e.what()).find("bad.json: invalid JSON at byte") != std::string::npos;
+    });
+}
+
 BOOST_AUTO_TEST_CASE(atomic_file_written_whole_or_not_at_all) {
   const std::string path = "atomic_test.txt";
   std::remove(path.c_str());
