@@ -54,6 +54,37 @@ Json TimeStepLimits::to_json() const {
   return j;
 }
 
+std::string LargeOverlaps::describe() const {
+  std::ostringstream os;
+  os.precision(4);
+  os << "overlap beyond " << 100.0 * limit_fraction << "% of the radius in " << count << " contact evaluations";
+  if (count == 0) return os.str();
+  os << ", first at t = " << first_time << " s (DEM step " << first_step << "); largest " << worst_overlap << " m = "
+     << 100.0 * worst_fraction << "% of the radius at t = " << worst_time << " s (DEM step " << worst_step << "), ";
+  if (id_b >= 0) os << "particles " << id_a << " and " << id_b;
+  else os << "particle " << id_a << " on wall " << wall;
+  os << " (the Hertz law assumes overlaps small against the radius; a stiffer material or slower impacts keep them small)";
+  return os.str();
+}
+
+Json LargeOverlaps::to_json() const {
+  Json j = Json::object();
+  j["limit_fraction_of_radius"] = limit_fraction;
+  j["count"] = count;
+  if (count > 0) {
+    j["first_time_s"] = first_time;
+    j["first_step"] = first_step;
+    j["worst_fraction_of_radius"] = worst_fraction;
+    j["worst_overlap_m"] = worst_overlap;
+    j["worst_time_s"] = worst_time;
+    j["worst_step"] = worst_step;
+    j["particle_a"] = id_a;
+    if (id_b >= 0) j["particle_b"] = id_b;
+    else j["wall"] = wall;
+  }
+  return j;
+}
+
 Json Diagnostics::to_json() const {
   Json j = Json::object();
   j["time_s"] = time;
@@ -73,6 +104,7 @@ Json Diagnostics::to_json() const {
   j["neighbour_builds"] = neighbour_builds;
   j["contact_evaluations"] = contact_evaluations;
   j["sorts"] = sorts;
+  j["large_overlaps"] = large_overlaps.to_json();
   return j;
 }
 
@@ -110,6 +142,7 @@ class DemEngine {
   long builds = 0, sorts = 0, last_sort_step = std::numeric_limits<long>::min() / 2;
   long contacts_pp = 0, contacts_w = 0;
   double max_disp2 = 0.0;
+  LargeOverlaps large;  // overlaps beyond par.overlap_warning_fraction of the radius
 
   // scratch of the cell grid
   std::vector<std::uint32_t> cell_of, cell_start, cell_items;
@@ -118,6 +151,9 @@ class DemEngine {
   void compute_limits();
   void build_lists();
   void compute_forces();
+  /// Record `over` contacts beyond the overlap threshold found in one force evaluation, the worst
+  /// at overlap/radius `worst` between particle i and particle j (wall < 0) or wall `wall`.
+  void note_overlaps(long over, double worst, std::uint32_t i, std::uint32_t j, int wall);
   template <class Law, bool kSingleClass> void pair_forces(const Law& law);
   template <class Law> void wall_forces(const Law& law);
   template <class Law> void energies(const Law& law, Diagnostics& d) const;
@@ -136,6 +172,8 @@ DemEngine::DemEngine(ParticleSet p, DemParameters parameters) : ps(std::move(p))
   if (!(par.dt > 0.0)) bad("dt [s]", par.dt, "must be > 0");
   if (!(par.skin >= 0.0)) bad("skin [m]", par.skin, "must be >= 0");
   if (par.sort_interval < 0) bad("sort_interval", par.sort_interval, "must be >= 0");
+  if (!(par.overlap_warning_fraction > 0.0)) bad("overlap_warning_fraction", par.overlap_warning_fraction, "must be > 0");
+  large.limit_fraction = par.overlap_warning_fraction;
   if (par.model == ContactModel::linear_spring_dashpot && !(par.characteristic_velocity > 0.0))
     bad("characteristic_velocity [m/s]", par.characteristic_velocity, "must be > 0");
   if (par.class_materials.empty()) throw InputError("DEM parameters: class_materials is empty (need one material per particle class)");
@@ -382,8 +420,10 @@ void DemEngine::pair_forces(const Law& law) {
   std::uint8_t* __restrict touch = nb_touch.data();
   const PairMaterial* __restrict pm = pair_pp.data();
   const int nc = nclass;
-  const double dt = par.dt;
-  long contacts = 0;
+  const double dt = par.dt, thr = par.overlap_warning_fraction;
+  long contacts = 0, over = 0;
+  double worst = 0.0;
+  std::uint32_t wi_a = 0, wi_b = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
     const double Ri = R[i], mi = m[i];
@@ -403,6 +443,15 @@ void DemEngine::pair_forces(const Law& law) {
       ++contacts;
       touch[k] = 1;
       const double r = std::sqrt(r2), rinv = 1.0 / r, delta = rs - r;
+      const double rmin = Ri < Rj ? Ri : Rj;
+      if (delta > thr * rmin) [[unlikely]] {
+        ++over;
+        if (delta > worst * rmin) {
+          worst = delta / rmin;
+          wi_a = static_cast<std::uint32_t>(i);
+          wi_b = j;
+        }
+      }
       const Vec3 en = rinv * d;
       const Vec3 vr = vi - v[j];
       const double vn = dot(vr, en);
@@ -423,14 +472,36 @@ void DemEngine::pair_forces(const Law& law) {
     t[i] += ti;
   }
   contacts_pp = contacts;
+  note_overlaps(over, worst, wi_a, wi_b, -1);
+}
+
+void DemEngine::note_overlaps(long over, double worst, std::uint32_t i, std::uint32_t j, int wall) {
+  if (over == 0) return;
+  if (large.count == 0) {
+    large.first_time = time;
+    large.first_step = steps;
+  }
+  large.count += over;
+  if (worst > large.worst_fraction) {
+    large.worst_fraction = worst;
+    large.worst_overlap = worst * (wall < 0 ? std::min(radius[i], radius[j]) : radius[i]);
+    large.worst_time = time;
+    large.worst_step = steps;
+    large.id_a = ps.id[i];
+    large.id_b = wall < 0 ? ps.id[j] : -1;
+    large.wall = wall < 0 ? std::string() : par.walls[static_cast<std::size_t>(wall)].name;
+  }
 }
 
 template <class Law>
 void DemEngine::wall_forces(const Law& law) {
   const std::size_t n = ps.size();
-  const double dt = par.dt;
+  const double dt = par.dt, thr = par.overlap_warning_fraction;
   long contacts = 0;
   for (std::size_t wl = 0; wl < par.walls.size(); ++wl) {
+    long over = 0;
+    double worst = 0.0;
+    std::uint32_t worst_i = 0;
     const Plane& P = par.walls[wl];
     Vec3* shear = wall_shear.data() + wl * n;
     for (std::uint32_t q = wall_start[wl]; q < wall_start[wl + 1]; ++q) {
@@ -442,6 +513,13 @@ void DemEngine::wall_forces(const Law& law) {
         continue;
       }
       ++contacts;
+      if (delta > thr * R) [[unlikely]] {
+        ++over;
+        if (delta > worst * R) {
+          worst = delta / R;
+          worst_i = i;
+        }
+      }
       const Vec3& en = P.normal;
       const Vec3 vr = ps.velocity[i];
       const double vn = dot(vr, en);
@@ -452,6 +530,7 @@ void DemEngine::wall_forces(const Law& law) {
       ps.force[i] += F;
       ps.torque[i] -= cr * cross(en, Ft);
     }
+    note_overlaps(over, worst, worst_i, 0, static_cast<int>(wl));
   }
   contacts_w = contacts;
 }
@@ -663,8 +742,11 @@ Diagnostics DemSystem::diagnostics() const {
   d.neighbour_builds = e.builds;
   d.contact_evaluations = e.contact_evals;
   d.sorts = e.sorts;
+  d.large_overlaps = e.large;
   return d;
 }
+
+const LargeOverlaps& DemSystem::large_overlaps() const { return engine_->large; }
 
 std::array<double, 2> DemSystem::pair_contact(std::int64_t id_a, std::int64_t id_b) const {
   const DemEngine& e = *engine_;

@@ -76,6 +76,10 @@ struct DemParameters {
   double skin = 2.0e-4;           ///< Verlet skin [m]: list holds pairs closer than R_i + R_j + skin
   int sort_interval = 1000;       ///< spatially sort particles every this many steps (at the next list rebuild); 0 = never
   bool allow_unstable_dt = false; ///< run even if dt > 0.2 t_Rayleigh (scene: time.allow_unstable_dt)
+  /// Overlaps above this fraction of the smaller radius (the particle's radius at a wall) are
+  /// counted and the largest is recorded with time, step and ids (LargeOverlaps): Hertz theory
+  /// assumes small strain. Reported, never a stop (docs/dem.md, "Large overlaps").
+  double overlap_warning_fraction = 0.1;
   /// Effect `contacts`: false = no neighbour search and no contact forces at all.
   bool contacts = true;
   /// Effect `rotation`: false = no angular update (angular velocities stay as they are).
@@ -100,6 +104,23 @@ struct TimeStepLimits {
 /// Limit on dt / t_Rayleigh above which DemSystem refuses to run.
 inline constexpr double kMaxDtOverRayleigh = 0.2;
 
+/// Contacts whose overlap exceeded DemParameters::overlap_warning_fraction of the smaller radius.
+struct LargeOverlaps {
+  double limit_fraction = 0.1;  ///< the threshold (fraction of the smaller radius) [-]
+  long count = 0;               ///< contact evaluations beyond the threshold since the start
+  double first_time = -1.0;     ///< [s] time of the first one (-1: none)
+  long first_step = -1;         ///< DEM step of the first one
+  double worst_fraction = 0.0;  ///< largest overlap / smaller radius seen [-]
+  double worst_overlap = 0.0;   ///< that overlap [m]
+  double worst_time = -1.0;     ///< [s]
+  long worst_step = -1;
+  std::int64_t id_a = -1, id_b = -1;  ///< particle ids of the worst (id_b = -1: a wall)
+  std::string wall;                   ///< the wall's name if id_b = -1
+  /// One line: "overlap beyond 10% of the radius: ... at t = ..., step ..., particles 3 and 7 ...".
+  std::string describe() const;
+  Json to_json() const;
+};
+
 /// Whole-system diagnostics (all SI).
 struct Diagnostics {
   double time = 0.0;                ///< [s]
@@ -118,6 +139,7 @@ struct Diagnostics {
   long neighbour_builds = 0;           ///< Verlet-list rebuilds so far
   long contact_evaluations = 0;        ///< contact-force evaluations (one per step with contacts on)
   long sorts = 0;                      ///< spatial sorts so far
+  LargeOverlaps large_overlaps;        ///< overlaps beyond overlap_warning_fraction since the start
   double total_energy() const {
     return kinetic_translational + kinetic_rotational + potential_gravity + elastic_normal;
   }
@@ -167,6 +189,8 @@ class DemSystem {
   void particles_moved();
 
   Diagnostics diagnostics() const;
+  /// Overlaps beyond overlap_warning_fraction of the radius since the start (cheap: no scan).
+  const LargeOverlaps& large_overlaps() const;
   /// Overlap [m] and normal force [N] (positive = repulsive) of the contact between particles
   /// with ids a and b (0, 0 if they do not touch). For verification.
   std::array<double, 2> pair_contact(std::int64_t id_a, std::int64_t id_b) const;

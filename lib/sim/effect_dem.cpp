@@ -19,8 +19,20 @@ class ParticleMotion : public Effect {
   std::string writes() const override { return "x_p, v_p (omega_p with rotation)"; }
   std::vector<Stage> stages() const override { return {Stage::dem_substeps}; }
   int order() const override { return 30; }
-  void act(Stage, State& s) override { s.particles->dem->advance(s.clock.substeps); }
+  void act(Stage, State& s) override {
+    s.particles->dem->advance(s.clock.substeps);
+    // Overlaps beyond 10% of the radius are reported, not refused (docs/dem.md, "Large overlaps"):
+    // one warning line at the first, the count and the largest in the summary.
+    const dem::LargeOverlaps& L = s.particles->dem->large_overlaps();
+    if (L.count > 0 && !warned_overlap_) {
+      warned_overlap_ = true;
+      if (s.log) *s.log << "warning: " << L.describe() << "; counted, the largest in the summary (large_overlaps)\n";
+    }
+  }
   Json report(const State& s) const override { return s.particles->dem->diagnostics().to_json(); }
+
+ private:
+  bool warned_overlap_ = false;
 };
 
 class Gravity : public Effect {
