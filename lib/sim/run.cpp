@@ -9,6 +9,7 @@
 #include "lib/core/error.h"
 #include "lib/core/scene.h"
 #include "lib/core/timer.h"
+#include "lib/dem/arrangement.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/gnuplot.h"
 #include "lib/io/vtk.h"
@@ -307,6 +308,21 @@ Json run_scene(const Scene& scene, const Pipeline& pipeline, const RunOptions& o
   }
   progress.finish(sim.time());
   write_snapshot("end");
+  if (files && dem) {
+    // The particles as they end, in the format arrangement.type = "csv" reads back (a settled bed
+    // to start another run from; docs/dem_arrangements.md).
+    const auto& ps = st.particles->dem->particles();
+    dem::Arrangement a;
+    const auto names = scene.children("classes");
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      a.position.push_back({ps.position[i].x, ps.position[i].y, ps.position[i].z});
+      a.diameter.push_back(ps.diameter[i]);
+      a.velocity.push_back({ps.velocity[i].x, ps.velocity[i].y, ps.velocity[i].z});
+      if (!names.empty()) a.class_index.push_back(ps.class_index[i]);
+    }
+    if (!names.empty()) a.class_names = names;
+    dem::write_csv(a, dir + "/particles_final.csv");
+  }
 
   Json summary = Json::object();
   summary["scene"] = scene.source_name();
