@@ -1,7 +1,8 @@
 // hotbed run — simulate a scene: only the effects it names run.
 //
 //   hotbed run                                  the embedded default scene (scenes/default.toml)
-//   hotbed run scenes/default.toml --explain    print the pipeline (what runs, what does not) and stop
+//   hotbed run scenes/default.toml --explain    print the pipeline (what runs, what does not) and the
+//                                               stability limits with the scene's margins, and stop
 //   hotbed run my.toml --set time.end=0.5 --set arrangement.count=5000
 //   hotbed run my.toml --end-time 0.02 --format json
 //
@@ -15,6 +16,7 @@
 #include "lib/core/scene.h"
 #include "lib/sim/check.h"
 #include "lib/sim/simulation.h"
+#include "lib/sim/stability.h"
 
 namespace hotbed::app {
 namespace {
@@ -28,7 +30,7 @@ class RunCommand : public Command {
   void setup(CLI::App& sub) override {
     sub.add_option("scene", file_, "scene file (TOML); omitted: the embedded default scene");
     sub.add_option("--set", sets_, "override a scene value: key.path=value (repeatable, validated)");
-    sub.add_flag("--explain", explain_, "print the pipeline that will run and why, then stop");
+    sub.add_flag("--explain", explain_, "print the pipeline that will run and why, and every stability limit with the scene's margin, then stop");
     sub.add_flag("--dry-run", dry_run_, "validate and build everything, run nothing");
     sub.add_option("--end-time", end_time_, "simulated end time [s] (overrides time.end)")->check(CLI::PositiveNumber);
     output_opt_ = sub.add_option("--output", output_, "output directory (overrides output.directory; not empty)");
@@ -47,10 +49,13 @@ class RunCommand : public Command {
     log << "hotbed run: " << scene.string("scene.name") << " (" << scene.source_name() << ")\n";
     if (explain_) {
       log << pipeline.explain();
+      const auto limits = sim::stability_limits(scene, pipeline);
+      log << sim::explain_stability(limits, scene.boolean("time.allow_unstable_dt"));
       if (format_ == Format::json) {
         Json j = Json::object();
         j["scene"] = scene.source_name();
         j["pipeline"] = pipeline.to_json();
+        j["stability_limits"] = sim::stability_json(limits);
         std::cout << j.dump(2) << std::endl;
       }
       return 0;
