@@ -257,10 +257,10 @@ void merge_into(toml::table& into, toml::table&& over) {
     else if (node.is_array())
       into.insert_or_assign(key, std::move(*node.as_array()));
     else
-      node.visit([&](auto&& v) {
+      node.visit([&into, &k = key](auto&& v) {  // a named capture: clang 14 cannot capture a structured binding
         using T = std::decay_t<decltype(v)>;
         if constexpr (!std::is_same_v<T, toml::table> && !std::is_same_v<T, toml::array>)
-          into.insert_or_assign(key, std::move(v));
+          into.insert_or_assign(k, std::move(v));
       });
   }
 }
