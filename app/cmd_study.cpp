@@ -44,6 +44,9 @@ class StudyCommand : public Command {
                    "final_gas.pressure_drop_Pa); with --verify an error norm of the case");
     exact_opt_ = sub.add_option("--exact", opt_.exact, "exact value of the metric (in its unit); default: the finest run");
     sub.add_option("--jobs", opt_.jobs, "runs side by side (default 2)")->check(CLI::Range(1, 64));
+    sub.add_option("--cost", cost_, "what the Pareto front and the figure count as cost: wall (default) or cpu "
+                                    "(user + system time of each run: fairer on a loaded machine; scene studies only)")
+        ->check(CLI::IsMember({"wall", "cpu"}));
     sub.add_option("--output", opt_.output_dir, "directory for the runs, study.csv, study.json, study.png (default hotbed-study)");
     sub.add_option("--verify", verify_, "verification case(s) whose refinement levels make the rows (repeatable)");
     sub.add_option("--levels", levels_, "with --verify: refinement levels (0 = case default)")->check(CLI::Range(0, 12));
@@ -61,6 +64,9 @@ class StudyCommand : public Command {
       if (!opt_.scene_file.empty() || !opt_.vary.empty())
         throw InputError::at("command line", 0, "--verify", verify_[0], "cannot be combined with a scene or --vary",
                              "either hotbed study SCENE --vary ... or hotbed study --verify NAME");
+      if (cost_ == "cpu")
+        throw InputError::at("command line", 0, "--cost", cost_, "is measured only for the child runs of a scene study",
+                             "--cost wall with --verify");
       require_output_directory(opt_.output_dir, "--output");
       auto& reg = Registry<verification::VerificationCase>::instance();
       std::vector<std::pair<std::string, Json>> results;
@@ -86,6 +92,7 @@ class StudyCommand : public Command {
       if (opt_.has_exact && !std::isfinite(opt_.exact))
         throw InputError::at("command line", 0, "--exact", std::to_string(opt_.exact), "is not finite", "a finite number");
       opt_.progress = &std::cerr;
+      opt_.cost_cpu = cost_ == "cpu";
       table = study::run_scene_study(opt_, files);
     }
     Json out = study::to_json(table);
@@ -104,7 +111,7 @@ class StudyCommand : public Command {
 
  private:
   study::SceneStudyOptions opt_;
-  std::string metric_;
+  std::string metric_, cost_ = "wall";
   std::vector<std::string> verify_;
   int levels_ = 0;
   bool quick_ = false;

@@ -106,15 +106,24 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
     try {
       Scene scene = Scene::from_file(o.scene_file, sets);
       const sim::Pipeline pipeline = sim::check_scene(scene, o.end_time, "--end-time");
-      if (i == 0) {
-        // The summary's shape, from the first run built and not stepped: the metric is checked
-        // before anything runs.
+      if (dry.type() == Json::Type::null) {
+        // The summary's shape, from the first run that builds (not stepped): the metric is checked
+        // before anything runs. A combination that stops in its setup (exit 1, e.g. a porosity out of
+        // range) is left to fail in its own row.
         std::ostringstream sink;
         sim::RunOptions ro;
         ro.end_time = 0.0;
         ro.write_files = false;
         ro.log = &sink;
-        dry = sim::run_scene(scene, pipeline, ro);
+        try {
+          dry = sim::run_scene(scene, pipeline, ro);
+        } catch (const InputError&) {
+          throw;
+        } catch (const Error& e) {
+          if (o.progress)
+            *o.progress << "study: " << run_name(i) << " (" << describe(combos[i]) << ") stops before its first step: "
+                        << e.what() << "\n";
+        }
       }
     } catch (const InputError& e) {
       throw InputError("study: " + run_name(i) + " (" + describe(combos[i]) + ") is refused before any run starts: " +
@@ -123,7 +132,10 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
   }
   const auto paths = numeric_paths(dry);
   std::string metric = o.metric;
-  if (metric.empty()) {
+  if (dry.type() == Json::Type::null) {
+    // No combination builds: every run will fail and say why in its row.
+    if (metric.empty()) metric = default_metrics().front();
+  } else if (metric.empty()) {
     for (const auto& m : default_metrics())
       if (std::find(paths.begin(), paths.end(), m) != paths.end()) {
         metric = m;
@@ -182,6 +194,7 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
   t.name = "hotbed study " + o.scene_file;
   for (const auto& v : vary) t.keys.push_back(v.key);
   t.metric = metric;
+  t.cost_is_cpu = o.cost_cpu;
   for (size_t i = 0; i < combos.size(); ++i) {
     StudyRow row;
     row.run = run_name(i);

@@ -29,6 +29,7 @@ struct SceneStudyOptions {
   double exact = 0.0;             ///< the exact value of the metric (with has_exact)
   std::string output_dir = "hotbed-study";
   int jobs = 2;
+  bool cost_cpu = false;          ///< Pareto front and figure against CPU time (a loaded machine)
   std::string executable;         ///< the hotbed to run; empty: this executable
   std::ostream* progress = nullptr;
 };

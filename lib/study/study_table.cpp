@@ -179,7 +179,7 @@ void evaluate(StudyTable& t) {
   }
   std::vector<double> cost, err;
   for (const auto& r : t.rows) {
-    cost.push_back(r.ok() ? r.wall_s : NAN);
+    cost.push_back(r.ok() ? t.cost(r) : NAN);
     err.push_back(r.ok() ? r.abs_error : NAN);
   }
   const auto front = pareto_front(cost, err);
@@ -205,7 +205,8 @@ std::string text(const StudyTable& t) {
     if (!r.message.empty()) os << "  (" << r.message << ")";
     os << "\n";
   }
-  os << "  (* on the Pareto front: no other run is both faster and more accurate)\n";
+  os << "  (* on the Pareto front: no other run is both " << (t.cost_is_cpu ? "cheaper in CPU time" : "faster")
+     << " and more accurate)\n";
   if (!t.order.why_not.empty()) os << "  observed order: not computed: " << t.order.why_not << "\n";
   for (const auto& g : t.order.groups) {
     os << "  observed order along " << t.order.key << (g.group.empty() ? "" : " (" + g.group + ")") << ":";
@@ -223,6 +224,7 @@ Json to_json(const StudyTable& t) {
   j["name"] = t.name;
   j["keys"] = t.keys;
   j["metric"] = t.metric;
+  j["cost"] = t.cost_is_cpu ? "cpu_s" : "wall_s";
   Json ref = Json::object();
   ref["value"] = num(t.reference);
   ref["kind"] = t.reference_kind;
@@ -294,11 +296,11 @@ bool write_figure(const StudyTable& t, const std::string& png_path) {
     if (r.ok() && r.abs_error > 0.0) floor = std::min(floor, r.abs_error);
   floor = std::isfinite(floor) ? floor / 10.0 : 1e-16;
   auto y_of = [&](const StudyRow& r) { return r.abs_error > 0.0 ? r.abs_error : floor; };
-  auto x_of = [](const StudyRow& r) { return std::max(r.wall_s, 1e-4); };
+  auto x_of = [&](const StudyRow& r) { return std::max(t.cost(r), 1e-7); };
 
   Figure fig;
-  fig.title = t.name + ": error against wall time";
-  fig.xlabel = "wall time of the run [s]";
+  fig.title = t.name + (t.cost_is_cpu ? ": error against CPU time" : ": error against wall time");
+  fig.xlabel = t.cost_is_cpu ? "CPU time of the run (user + system) [s]" : "wall time of the run [s]";
   fig.ylabel = "|" + t.metric + " - reference|";
   fig.logx = fig.logy = true;
   fig.key_position = "top right";

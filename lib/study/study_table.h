@@ -6,8 +6,9 @@
 //
 // Error of a row against the reference value Q_ref:  abs_error = |Q - Q_ref|,
 // rel_error = |Q - Q_ref| / |Q_ref| (empty if Q_ref = 0).
-// Pareto front: the rows that no other row beats on both wall time and abs_error (a row is
-// dominated if another has wall <= and error <= with one of them strictly smaller).
+// Pareto front: the rows that no other row beats on both cost (wall time, or CPU time with
+// cost_is_cpu) and abs_error (a row is dominated if another has cost <= and error <= with one of
+// them strictly smaller).
 // Observed order, where exactly one key is refined (its values numeric, one refinement ratio
 // r_k = max(v_k/v_{k+1}, v_{k+1}/v_k) per step; the other varied keys form groups):
 //   successive, against the reference:  p_k = log(e_k / e_{k+1}) / log(r_k)
@@ -62,6 +63,8 @@ struct StudyTable {
   std::string reference_why;        ///< one sentence: why this reference
   std::vector<StudyRow> rows;
   OrderReport order;
+  bool cost_is_cpu = false;         ///< Pareto front and figure against cpu_s instead of wall_s
+  double cost(const StudyRow& r) const { return cost_is_cpu ? r.cpu_s : r.wall_s; }
 };
 
 /// Pareto flags for (cost, error): non-finite entries are never on the front.
@@ -87,7 +90,7 @@ std::string text(const StudyTable& table);
 Json to_json(const StudyTable& table);
 /// CSV, one row per run (written atomically).
 void write_csv(const StudyTable& table, const std::string& path);
-/// Error against wall time, log-log, the Pareto front marked (atomic; false if no gnuplot).
+/// Error against wall (or CPU) time, log-log, the Pareto front marked (atomic; false if no gnuplot).
 bool write_figure(const StudyTable& table, const std::string& png_path);
 
 }  // namespace hotbed::study
