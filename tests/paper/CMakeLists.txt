@@ -9,5 +9,5 @@ hotbed_cli_test(paper_shortened_h05_u05 LABELS cli paper COMMAND paper --end-tim
 set_tests_properties(paper_shortened_h05_u05 PROPERTIES TIMEOUT 900)
 hotbed_cli_test(paper_unknown_case LABELS cli paper unit COMMAND paper --cases H0W9_u0.5 --scenes ${PROJECT_SOURCE_DIR}/scenes/paper/cases
   --output ${CMAKE_CURRENT_BINARY_DIR}/paper_bad EXIT_CODE 2 REGEX "--cases.*H0W9_u0.5.*H0W0.5_u0.4")
-hotbed_cli_test(paper_end_time_not_whole_steps LABELS cli paper unit COMMAND paper --end-time 0.00011 --cases H0W0.5_u0.5
+hotbed_cli_test(paper_end_time_not_whole_steps LABELS cli paper unit COMMAND paper --end-time 0.00033 --cases H0W0.5_u0.5
   --scenes ${PROJECT_SOURCE_DIR}/scenes/paper/cases --output ${CMAKE_CURRENT_BINARY_DIR}/paper_bad EXIT_CODE 2 REGEX "--end-time.*whole number of steps")
