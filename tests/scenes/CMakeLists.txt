@@ -42,7 +42,7 @@ hotbed_cli_test(base_cycle_refused LABELS cli unit COMMAND scene check ${bases}/
 hotbed_cli_test(base_not_by_set LABELS cli unit COMMAND scene check ${good} --set scene.base=x.toml EXIT_CODE 2 REGEX "scene\\.base can only be given in a scene file")
 hotbed_cli_test(scene_is_directory LABELS cli unit COMMAND scene check ${CMAKE_CURRENT_SOURCE_DIR} EXIT_CODE 2 REGEX "must be a regular file.*directory")
 hotbed_cli_test(scene_is_device LABELS cli unit COMMAND scene check /dev/zero EXIT_CODE 2 REGEX "must be a regular file")
-file(GLOB paper_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/paper/*.toml ${PROJECT_SOURCE_DIR}/scenes/paper/cases/*.toml)
+file(GLOB paper_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/paper/*.toml ${PROJECT_SOURCE_DIR}/scenes/paper/cases/*.toml ${PROJECT_SOURCE_DIR}/scenes/paper/poured/*.toml)
 foreach(f IN LISTS paper_scenes)
   get_filename_component(stem ${f} NAME_WLE)
   hotbed_cli_test(shipped_paper_scene_${stem} LABELS cli unit COMMAND scene check ${f} EXIT_CODE 0 REGEX "valid")
