@@ -81,6 +81,19 @@ Table read_csv(const std::string& path) {
   return t;
 }
 
+/// A curve from two columns of a table (empty if either column is missing).
+Series table_series(const Table& t, const std::string& xcol, const std::string& ycol, const std::string& title,
+                    const std::string& style) {
+  Series s;
+  s.title = title;
+  s.style = style;
+  if (t.col(xcol) && t.col(ycol)) {
+    s.x = *t.col(xcol);
+    s.y = *t.col(ycol);
+  }
+  return s;
+}
+
 double json_number(const Json& j, const std::string& path, double fallback = NAN) {
   const Json* v = j.at_path(path);
   return v && v->type() == Json::Type::number ? v->number() : fallback;
@@ -485,24 +498,24 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
     }
     jobs.push_back(j);
   }
-  std::vector<size_t> todo;
+  std::vector<size_t> pending;
   for (size_t i = 0; i < jobs.size(); ++i)
-    if (jobs[i].needed) todo.push_back(i);
+    if (jobs[i].needed) pending.push_back(i);
   if (log) {
     *log << "hotbed paper: " << cases.size() << " case(s), "
-         << (opt.run ? std::to_string(todo.size()) + " to run, " + std::to_string(cases.size() - todo.size()) + " up to date"
+         << (opt.run ? std::to_string(pending.size()) + " to run, " + std::to_string(cases.size() - pending.size()) + " up to date"
                      : std::string("report only (nothing is run)")) << (shortened_study ? "; SHORTENED study: end time " + fmt("%g", opt.end_time) + " s" : "") << "\n";
   }
   std::map<size_t, int> exit_codes;
   std::map<size_t, double> run_wall;
-  if (opt.run && !todo.empty()) {
+  if (opt.run && !pending.empty()) {
     std::vector<Child> running;
     size_t next = 0, done = 0;
     WallTimer since_print;
     double last_print = -1e9;
-    while (next < todo.size() || !running.empty()) {
-      while (running.size() < static_cast<size_t>(std::max(1, opt.jobs)) && next < todo.size()) {
-        const size_t i = todo[next++];
+    while (next < pending.size() || !running.empty()) {
+      while (running.size() < static_cast<size_t>(std::max(1, opt.jobs)) && next < pending.size()) {
+        const size_t i = pending[next++];
         if (log) *log << "  start " << jobs[i].c.name << " (" << jobs[i].c.particles << " particles, " << jobs[i].end << " s)\n";
         Child ch;
         ch.pid = spawn_run(opt.exe, jobs[i].c, jobs[i].end, jobs[i].dir);
@@ -524,7 +537,7 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
           if (log)
             *log << "  " << (code == 0 ? "done " : "FAILED ") << j.c.name << " in " << fmt("%.0f", it->timer.seconds()) << " s"
                  << (code == 0 ? "" : " (exit " + std::to_string(code) + "): " + last_line(j.dir + "/run.log")) << "  [" << done
-                 << "/" << todo.size() << "]\n";
+                 << "/" << pending.size() << "]\n";
           it = running.erase(it);
         } else {
           ++it;
@@ -698,16 +711,8 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
                   f.xlabel = "x [m]";
                   f.ylabel = "mean vertical particle velocity [m/s]";
                   for (double u : distinct(rs, false))
-                    if (const Result* r = find(rs, a, u)) {
-                      Series s;
-                      s.title = "u0 = " + fmt("%g", u) + " m/s";
-                      s.style = "linespoints";
-                      if (r->vel.col("x_m")) {
-                        s.x = *r->vel.col("x_m");
-                        s.y = *r->vel.col("vz_mean_m_per_s");
-                      }
-                      f.series.push_back(s);
-                    }
+                    if (const Result* r = find(rs, a, u))
+                      f.series.push_back(table_series(r->vel, "x_m", "vz_mean_m_per_s", "u0 = " + fmt("%g", u) + " m/s", "linespoints"));
                   panels.push_back(f);
                 }
                 return render_png_multiplot(panels, 1, static_cast<int>(panels.size()), png, 520 * static_cast<int>(panels.size()), 420);
@@ -750,16 +755,11 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
                   f.ylabel = "probability density [-]";
                   f.xrange = {0.0, 1.0};
                   for (double u : distinct(rs, false))
-                    if (const Result* r = find(rs, a, u)) {
-                      Series s;
-                      s.title = "u0 = " + fmt("%g", u) + " m/s (window " + fmt("%g", r->pdf_from) + "-" + fmt("%g", r->pdf_to) + " s)";
-                      s.style = "linespoints";
-                      if (r->pdf.col("theta")) {
-                        s.x = *r->pdf.col("theta");
-                        s.y = *r->pdf.col("density_all");
-                      }
-                      f.series.push_back(s);
-                    }
+                    if (const Result* r = find(rs, a, u))
+                      f.series.push_back(table_series(r->pdf, "theta", "density_all",
+                                                      "u0 = " + fmt("%g", u) + " m/s (window " + fmt("%g", r->pdf_from) + "-" +
+                                                          fmt("%g", r->pdf_to) + " s)",
+                                                      "linespoints"));
                   panels.push_back(f);
                 }
                 return render_png_multiplot(panels, static_cast<int>(panels.size()), 1, png, 800, 380 * static_cast<int>(panels.size()));
