@@ -56,6 +56,10 @@ std::string cell(const std::string& s) {
   return out;
 }
 template <class Base>
+bool contains_of(const std::string& name) {
+  return Registry<Base>::instance().contains(name);
+}
+template <class Base>
 std::unique_ptr<Closure> create_of(const std::string& name) {
   return Registry<Base>::instance().create(name);
 }
@@ -66,14 +70,17 @@ const std::vector<FamilyInfo>& families() {
       {"drag", "Drag",
        "F = F_d / (3 pi mu d eps |u - v|), drag only (no mean-pressure-gradient part); "
        "beta = 18 mu eps (1 - eps) F / d^2 [kg/(m^3 s)]",
-       "eps, Re", kDefaultDrag, &names_of<DragClosure>, &create_of<DragClosure>},
+       "eps, Re", kDefaultDrag, &names_of<DragClosure>, &create_of<DragClosure>,
+       &contains_of<DragClosure>},
       {"nusselt", "Nusselt",
        "Nu_p = h d / k_g; h = Nu k_g / d [W/(m^2 K)]", "eps, Re, Pr", kDefaultNusselt,
-       &names_of<NusseltClosure>, &create_of<NusseltClosure>},
+       &names_of<NusseltClosure>, &create_of<NusseltClosure>,
+       &contains_of<NusseltClosure>},
       {"conductivity", "Effective gas conductivity",
        "k_eff / k_g, with eps k_eff the conductivity in the gas energy equation (paper Eq. 6); "
        "k_eff = (k_eff/k_g) k_g [W/(m K)]",
-       "eps, ks_over_kg", kDefaultConductivity, &names_of<ConductivityClosure>, &create_of<ConductivityClosure>},
+       "eps, ks_over_kg", kDefaultConductivity, &names_of<ConductivityClosure>, &create_of<ConductivityClosure>,
+       &contains_of<ConductivityClosure>},
   };
   return f;
 }

@@ -59,7 +59,7 @@ std::string to_string(ValidityPolicy p);
 /// The defaults (paper: Beetstra drag, Gunn Nusselt Eq. 9, Syamlal-Gidaspow conductivity Eq. 7).
 inline constexpr const char* kDefaultDrag = "beetstra_2007";
 inline constexpr const char* kDefaultNusselt = "gunn_1978";
-inline constexpr const char* kDefaultConductivity = "syamal_gidaspow_1985";
+inline constexpr const char* kDefaultConductivity = "syamlal_gidaspow_1985";
 
 /// One closure family as the command line, the scene keys and the catalogue see it.
 struct FamilyInfo {
@@ -70,6 +70,7 @@ struct FamilyInfo {
   std::string default_name;
   std::vector<std::string> (*names)();                             ///< registered names, sorted
   std::unique_ptr<Closure> (*create)(const std::string& name);    ///< throws InputError
+  bool (*contains)(const std::string& name);   ///< a registered name or an alias of one
 };
 
 /// The three families, in catalogue order.

@@ -12,10 +12,12 @@ bool declare_closure_keys() {
   auto& S = SceneSchema::instance();
   for (const auto& f : families()) {
     auto names = f.names;
+    auto contains = f.contains;
     S.add({.path = "closures." + f.key, .type = KeyType::string,
            .help = f.title + " closure by name (see docs/closures_catalogue.md); canonical output " +
                    f.output.substr(0, f.output.find(';')),
            .default_toml = "\"" + f.default_name + "\"", .allowed_fn = [names] { return names(); },
+           .accepts_fn = [contains](const std::string& v) { return contains(v); },
            .section = "closures"});
   }
   S.add({.path = "closures.validity_policy", .type = KeyType::string,

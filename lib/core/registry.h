@@ -33,11 +33,29 @@ class Registry {
     return true;
   }
 
-  bool contains(const std::string& name) const { return factories_.count(name) != 0; }
+  /// Accept OTHER as a second spelling of the registered NAME (for example a paper's misspelling
+  /// of an author): contains() and create() take it, names() and list it not, and the object
+  /// created reports NAME.
+  bool add_alias(const std::string& other, const std::string& name) {
+    HOTBED_VERIFY(!factories_.count(other) && !aliases_.count(other),
+                  "alias '" << other << "' is already a name");
+    aliases_.emplace(other, name);
+    return true;
+  }
 
-  /// Create by name. An unknown name throws InputError listing every valid name.
+  /// The registered name OTHER stands for (itself if it is not an alias).
+  const std::string& canonical(const std::string& other) const {
+    auto a = aliases_.find(other);
+    return a == aliases_.end() ? other : a->second;
+  }
+
+  bool contains(const std::string& name) const {
+    return factories_.count(canonical(name)) != 0;
+  }
+
+  /// Create by name (or alias). An unknown name throws InputError listing every valid name.
   std::unique_ptr<Base> create(const std::string& name) const {
-    auto it = factories_.find(name);
+    auto it = factories_.find(canonical(name));
     if (it == factories_.end())
       throw InputError("unknown " + std::string(Base::family()) + " '" + name +
                        "' (allowed: " + names_joined() + ")");
@@ -60,6 +78,7 @@ class Registry {
  private:
   Registry() = default;
   std::map<std::string, Factory> factories_;
+  std::map<std::string, std::string> aliases_;
 };
 
 }  // namespace hotbed
@@ -74,4 +93,11 @@ class Registry {
       ::hotbed::Registry<Base>::instance().add(NAME, [] {                         \
         return std::unique_ptr<Base>(new Impl());                                 \
       });                                                                         \
+  }
+
+/// Accept OTHER as a second spelling of the registered NAME (Registry::add_alias).
+#define HOTBED_REGISTER_ALIAS(Base, OTHER, NAME)                                  \
+  namespace {                                                                     \
+  const bool HOTBED_CONCAT_(hotbed_alias_, __LINE__) =                            \
+      ::hotbed::Registry<Base>::instance().add_alias(OTHER, NAME);                \
   }

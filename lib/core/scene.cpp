@@ -452,10 +452,12 @@ void Scene::validate_table(const toml::table& t, const std::string& prefix) cons
     auto check_string = [&](const toml::node& v) {
       if (!v.is_string()) throw error(path, elem.empty() ? want : elem + "expected a string");
       const auto names = s->allowed_names();
-      if (!names.empty() && std::find(names.begin(), names.end(), *v.value<std::string>()) == names.end()) {
+      const std::string value = *v.value<std::string>();
+      if (!names.empty() && std::find(names.begin(), names.end(), value) == names.end() &&
+          !(s->accepts_fn && s->accepts_fn(value))) {
         std::string all;
         for (const auto& x : names) all += (all.empty() ? "" : ", ") + x;
-        throw error(path, elem + "'" + *v.value<std::string>() + "' is not a known name", all);
+        throw error(path, elem + "'" + value + "' is not a known name", all);
       }
     };
     switch (s->type) {

@@ -55,6 +55,8 @@ struct KeySpec {
   size_t array_length = 0;   ///< arrays: required length, 0 = any non-empty (or empty, with allow_empty)
   std::vector<std::string> allowed{};  ///< strings: allowed values (empty: any)
   std::function<std::vector<std::string>()> allowed_fn{};  ///< strings: allowed values from a registry
+  /// strings: also accept a value not listed (a registry's alias, e.g. a paper's spelling)
+  std::function<bool(const std::string&)> accepts_fn{};
   std::string section{};  ///< heading for docs (default: first path segment)
   bool allow_empty = false;  ///< arrays of any length: the empty array [] is a meaningful value
 

@@ -104,7 +104,7 @@ SideBc fixed_temperature_side(const grid::Grid& g, Side s, double T_b) {
 double syamlal_gidaspow_k_eff_over_k_g(double eps) {
   // Paper Eq. 7 lives in one place: the registered closure (closures/conductivity/).
   static const std::unique_ptr<closures::ConductivityClosure> closure =
-      Registry<closures::ConductivityClosure>::instance().create("syamal_gidaspow_1985");
+      Registry<closures::ConductivityClosure>::instance().create("syamlal_gidaspow_1985");
   return closure->k_eff_over_k_g(eps, 1.0);
 }
 

@@ -161,7 +161,7 @@ class GasEnergySolver {
   /// k_eff_over_k_g: the conductivity closure (the caller picks it from the closure registry).
   static GasEnergySolver from_scene(const Scene& scene, const grid::Grid& g,
                                     std::function<double(double)> k_eff_over_k_g);
-  /// The same with the closure named by closures.conductivity (default syamal_gidaspow_1985,
+  /// The same with the closure named by closures.conductivity (default syamlal_gidaspow_1985,
   /// paper Eq. 7) and k_s/k_g = particles.conductivity / gas.conductivity.
   static GasEnergySolver from_scene(const Scene& scene, const grid::Grid& g,
                                     closures::ValidityMonitor* monitor = nullptr);

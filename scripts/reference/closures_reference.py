@@ -182,7 +182,7 @@ SRC = {
     "wakao_kaguei_1982": "Wakao-Kaguei 1982, Nu=2+1.1 Re^0.6 Pr^1/3",
     "tavassoli_2015": "Tavassoli 2015 (MFIX coefficients), Pr^1/3",
     "sun_2015": "Sun, Tenneti & Subramaniam 2015 IJHMT, Pr^1/3",
-    "syamal_gidaspow_1985": "paper Eq.7 (1-sqrt(1-eps))/eps",
+    "syamlal_gidaspow_1985": "paper Eq.7 (1-sqrt(1-eps))/eps",
     "porosity_weighted": "k_eff = k_g",
     "zehner_schluender_1970": "Kuipers 1992 ZS bed conductivity / eps, direct Gamma formula (B=1.25(phi/eps)^(10/9))",
 }
@@ -192,7 +192,7 @@ DRAG = {"beetstra_2007": beetstra, "tang_2015": tang, "ergun_1952": ergun, "wen_
         "koch_hill_2001": koch_hill, "tenneti_2011": tenneti}
 NUSSELT = {"gunn_1978": gunn, "ranz_marshall_1952": ranz_marshall, "wakao_kaguei_1982": wakao_kaguei,
            "tavassoli_2015": tavassoli, "sun_2015": sun}
-COND = {"syamal_gidaspow_1985": syamal, "porosity_weighted": porosity_weighted, "zehner_schluender_1970": zehner}
+COND = {"syamlal_gidaspow_1985": syamal, "porosity_weighted": porosity_weighted, "zehner_schluender_1970": zehner}
 
 EPS = [0.36, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95]
 RE = [0.05, 1.0, 10.0, 100.0, 500.0]

@@ -57,14 +57,26 @@ BOOST_AUTO_TEST_CASE(registry_round_trip) {
   BOOST_CHECK_THROW(family("viscosity"), InputError);
   BOOST_CHECK_EQUAL(family("drag").default_name, "beetstra_2007");
   BOOST_CHECK_EQUAL(family("nusselt").default_name, "gunn_1978");
-  BOOST_CHECK_EQUAL(family("conductivity").default_name, "syamal_gidaspow_1985");
+  BOOST_CHECK_EQUAL(family("conductivity").default_name, "syamlal_gidaspow_1985");
+}
+
+// The author is Syamlal; the paper writes "Syamal". Both spellings select the closure, the created
+// object and the list give the correct one only.
+BOOST_AUTO_TEST_CASE(paper_spelling_is_an_alias) {
+  auto& reg = Registry<ConductivityClosure>::instance();
+  BOOST_CHECK(reg.contains("syamlal_gidaspow_1985"));
+  BOOST_CHECK(reg.contains("syamal_gidaspow_1985"));
+  BOOST_CHECK_EQUAL(reg.create("syamal_gidaspow_1985")->name(), "syamlal_gidaspow_1985");
+  for (const auto& n : reg.names()) BOOST_CHECK_NE(n, "syamal_gidaspow_1985");
+  Scene s = Scene::from_string("[closures]\nconductivity = \"syamal_gidaspow_1985\"\n", "paper.toml");
+  BOOST_CHECK_EQUAL(reg.create(s.string("closures.conductivity"))->name(), "syamlal_gidaspow_1985");
 }
 
 BOOST_AUTO_TEST_CASE(scene_keys_default_and_refuse_unknown_closure) {
   Scene s = Scene::from_string("", "empty.toml");
   BOOST_CHECK_EQUAL(s.string("closures.drag"), "beetstra_2007");
   BOOST_CHECK_EQUAL(s.string("closures.nusselt"), "gunn_1978");
-  BOOST_CHECK_EQUAL(s.string("closures.conductivity"), "syamal_gidaspow_1985");
+  BOOST_CHECK_EQUAL(s.string("closures.conductivity"), "syamlal_gidaspow_1985");
   BOOST_CHECK_EQUAL(s.string("closures.validity_policy"), "warn");
   Scene t = Scene::from_string("[closures]\ndrag = \"tang_2015\"\nvalidity_policy = \"strict\"\n", "ok.toml");
   BOOST_CHECK_EQUAL(t.string("closures.drag"), "tang_2015");

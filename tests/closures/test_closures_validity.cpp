@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(physical_domain_enforced_under_every_policy) {
     BOOST_CHECK_THROW(m.evaluate(*b, 0.5, std::nan("")), InputError);
     auto g = Registry<NusseltClosure>::instance().create("gunn_1978");
     BOOST_CHECK_THROW(m.evaluate(*g, 0.5, 1.0, 0.0), InputError);
-    auto s = Registry<ConductivityClosure>::instance().create("syamal_gidaspow_1985");
+    auto s = Registry<ConductivityClosure>::instance().create("syamlal_gidaspow_1985");
     BOOST_CHECK_THROW(m.evaluate(*s, 0.5, -2.0), InputError);
     BOOST_CHECK_NO_THROW(m.evaluate(*drag("gidaspow_1994"), 1.0, 0.0));  // eps = 1, Re = 0 are physical
   }
