@@ -30,6 +30,7 @@
 //   input e is the independent value. Velocity Verlet with the damping evaluated at the half-step
 //   velocity (as LIGGGHTS does) makes the error first order in dt / t_contact.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -271,7 +272,8 @@ int main(int argc, char** argv) {
     const std::vector<double> es = scene.reals("t06.restitutions"), N = scene.reals("t06.convergence_steps");
     const double fine_steps = scene.real("t06.fine_steps_per_contact"), e_study = scene.real("t06.convergence_restitution");
     const double dt_scene = scene.real("time.dt_dem");
-    if (N.size() < 2) throw scene.error("t06.convergence_steps", "the dt study needs two runs at least", "two or more values");
+    if (N.size() < 2 || !std::is_sorted(N.begin(), N.end()) || std::adjacent_find(N.begin(), N.end()) != N.end())
+      throw scene.error("t06.convergence_steps", "the dt study needs two runs at least, in increasing order", "two or more increasing values");
 
     // The Rayleigh time bounds the DEM step (hotbed refuses dt > 0.2 t_R).
     const double t_R = dem::rayleigh_time(0.5 * imp.diameter, imp.density, scene.real("particles.young_modulus"),
