@@ -2,7 +2,9 @@
 //
 //   hotbed verify list                       every case with what it compares
 //   hotbed verify mms_energy_steady --format json
-//   hotbed verify --all --output verify-report    run every case, CSV and figures per case
+//   hotbed verify --all --report verify-report    run every case: CSV and figures per case, and
+//                                            the report (report.md, report.json) of them all
+//   hotbed verify --all --quick --report docs/verification   the committed report (tests/docs)
 //   hotbed verify --category dem --quick
 //
 // Exit code 1 if any case run did not pass.
@@ -15,6 +17,7 @@
 #include "lib/core/timer.h"
 #include "lib/io/atomic_file.h"
 #include "verification/common/case.h"
+#include "verification/common/report.h"
 
 namespace hotbed::app {
 namespace {
@@ -31,10 +34,14 @@ class VerifyCommand : public Command {
     sub.add_option("name", names_, "case name(s), or 'list'");
     sub.add_flag("--all", all_, "run every registered case");
     sub.add_option("--category", category_, "with --all: only cases of this category (gas, dem, fixed_bed, ...)");
-    sub.add_option("--output,--report", report_, "directory for CSV and figures (default: hotbed-verify)");
+    sub.add_option("--output,--report", report_,
+                   "directory for CSV and figures per case and the report of them all, report.md and "
+                   "report.json (default: hotbed-verify)");
     sub.add_option("--levels", levels_, "refinement levels for convergence studies (0 = case default, >= 3)")
         ->check(CLI::Range(0, 12));
     sub.add_flag("--quick", quick_, "smallest meaningful version of each case");
+    sub.add_option("--exclude", exclude_,
+                   "with --all: leave this case out (repeatable); the report lists it as not run");
     sub.add_flag("--no-files", no_files_, "compute only, write no CSV or figures");
     add_format_option(sub, format_);
   }
@@ -60,7 +67,15 @@ class VerifyCommand : public Command {
     std::vector<std::string> selected = names_;
     if (all_)
       for (const auto& n : reg.names())
-        if (category_.empty() || reg.create(n)->category() == category_) selected.push_back(n);
+        if ((category_.empty() || reg.create(n)->category() == category_) &&
+            std::find(exclude_.begin(), exclude_.end(), n) == exclude_.end())
+          selected.push_back(n);
+    for (const auto& x : exclude_) {
+      if (!all_)
+        throw InputError::at("", 0, "--exclude", x, "leaves a case out of --all", "use it with --all");
+      if (!reg.contains(x))
+        throw InputError::at("", 0, "--exclude", x, "is not a verification case", reg.names_joined());
+    }
     if (levels_ == 1 || levels_ == 2)
       throw InputError::at("", 0, "--levels", std::to_string(levels_),
                            "an observed order needs at least 3 refinement levels", "0 (the case's default) or 3 to 12");
@@ -83,6 +98,7 @@ class VerifyCommand : public Command {
     opt.write_files = !no_files_;
     opt.log = format_ == Format::json ? &std::cerr : &std::cout;
     Json results = Json::array();
+    std::vector<verification::ReportEntry> entries;
     int failed = 0;
     WallTimer total;
     for (const auto& n : selected) {
@@ -95,6 +111,19 @@ class VerifyCommand : public Command {
       if (!ok) ++failed;
       *opt.log << (ok ? "PASS " : "FAIL ") << n << "  (" << t.seconds() << " s)\n";
       results.push_back(r);
+      entries.push_back({n, c->category(), c->description(), c->round_off_sensitive(), r});
+    }
+    if (!no_files_) {
+      std::string command = "hotbed verify";
+      if (all_) command += " --all";
+      else for (const auto& n : names_) command += " " + n;
+      if (!category_.empty()) command += " --category " + category_;
+      if (quick_) command += " --quick";
+      if (levels_) command += " --levels " + std::to_string(levels_);
+      for (const auto& x : exclude_) command += " --exclude " + x;
+      command += " --report " + report_;
+      verification::write_report(report_, command, entries, exclude_);
+      *opt.log << "report: " << report_ << "/report.md, " << report_ << "/report.json\n";
     }
     if (format_ == Format::json) {
       if (results.items().size() == 1) std::cout << results.items()[0].dump(2) << std::endl;
@@ -112,7 +141,7 @@ class VerifyCommand : public Command {
   }
 
  private:
-  std::vector<std::string> names_;
+  std::vector<std::string> names_, exclude_;
   bool all_ = false, quick_ = false, no_files_ = false;
   std::string category_, report_ = "hotbed-verify";
   int levels_ = 0;

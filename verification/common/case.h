@@ -31,6 +31,11 @@ class VerificationCase {
   virtual std::string description() const = 0;  ///< one line: what is compared with what
   virtual std::string category() const = 0;     ///< "gas", "dem", "fixed_bed", "equilibrium", ...
   virtual Json run(const VerifyOptions& options) const = 0;
+  /// True where the numbers follow the trajectories of many particles (a bubbling bed, a poured
+  /// packing): chaotic, so a change in the last bit anywhere (another compiler, another CPU's vector
+  /// instructions) changes them beyond round-off while the case still passes. The staleness check
+  /// of the committed report compares only their pass flag (verification/common/report.h).
+  virtual bool round_off_sensitive() const { return false; }
 };
 
 }  // namespace hotbed::verification

@@ -48,6 +48,7 @@ class BubblingSmokeCase : public VerificationCase {
  public:
   std::string name() const override { return "coupling_bubbling_smoke"; }
   std::string category() const override { return "coupling"; }
+  bool round_off_sensitive() const override { return true; }  // many particles: chaotic
   std::string description() const override {
     return "paper H0/W = 0.5, u0 = 0.5 m/s bed for 0.2 s, all effects: finite, pressure drop fluctuating about the "
            "bed weight (10%), voidage changing, energy balance closed";

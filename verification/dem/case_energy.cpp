@@ -70,6 +70,7 @@ class EnergyCase : public VerificationCase {
  public:
   std::string name() const override { return "dem_energy_conservation"; }
   std::string category() const override { return "dem"; }
+  bool round_off_sensitive() const override { return true; }  // many particles: chaotic
   std::string description() const override {
     return "500 elastic frictionless spheres in a walled box under gravity, 1e5 steps (quick: 1e4): energy drift <= 1e-3 (Hertz)";
   }

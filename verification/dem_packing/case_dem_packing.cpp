@@ -24,6 +24,7 @@ class DemPackingCase : public VerificationCase {
            "walls and surface within random packing 0.58-0.64";
   }
   std::string category() const override { return "dem"; }
+  bool round_off_sensitive() const override { return true; }  // many particles: chaotic
 
   Json run(const VerifyOptions& opt) const override {
     PackingSpec spec;
