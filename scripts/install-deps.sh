@@ -15,6 +15,7 @@ PACKAGES=(
   libtomlplusplus-dev                 # scene files
   clang libclang-rt-14-dev            # libFuzzer and sanitizer runtimes (scripts/fuzz.sh, docs/robustness.md)
   liggghts openmpi-bin                # LIGGGHTS 3.8 (with Open MPI) for the interop tests and bench/liggghts (docs/scale-out.md); 27 s to install
+  openfoam                            # OpenFOAM v1912 (DPMFoam, blockMesh) for the interop_dpmfoam tests (docs/scale-out.md); 37-43 s to install
 )
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,25 +13,13 @@
 #include "lib/core/scene.h"
 #include "lib/dem/arrangement.h"
 #include "lib/dem/dem_scene.h"
+#include "lib/interop/number_text.h"
 #include "lib/io/atomic_file.h"
 #include "lib/sim/check.h"
 #include "lib/sim/effects.h"
 
 namespace hotbed::interop {
 namespace {
-
-/// Full precision: a double written so and read back by atof is the same double.
-std::string g17(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
-std::string g6(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
 
 /// What each effect that LIGGGHTS does not get means for the exported case.
 std::string omitted_effect_text(const std::string& e) {
@@ -227,13 +216,14 @@ LiggghtsExport export_liggghts(const Scene& scene) {
   std::ostringstream in;
   auto per_type = [&](double particle, double wall) {
     std::string s;
-    for (int t = 1; t <= K; ++t) s += " " + g17(particle);
-    return s + " " + g17(wall);
+    for (int t = 1; t <= K; ++t) s.append(" ").append(g17(particle));
+    return s.append(" ").append(g17(wall));
   };
   auto per_pair = [&](double pp, double pw) {
-    std::string s = " " + std::to_string(W);
+    std::string s(" ");
+    s.append(std::to_string(W));
     for (int i = 1; i <= W; ++i)
-      for (int j = 1; j <= W; ++j) s += " " + g17(i <= K && j <= K ? pp : pw);
+      for (int j = 1; j <= W; ++j) s.append(" ").append(g17(i <= K && j <= K ? pp : pw));
     return s;
   };
   const char* axis_name[3] = {"xplane", "yplane", "zplane"};
@@ -359,7 +349,16 @@ void write_export_directory(const std::vector<ExportFile>& files, const std::str
   if (!fs::create_directory(tmp, ec) || ec)
     throw InputError(tmp.string() + ": cannot create the temporary export directory: " + ec.message());
   try {
-    for (const auto& f : files) write_file_atomic((tmp / f.name).string(), f.content);
+    for (const auto& f : files) {
+      const fs::path rel(f.name);
+      HOTBED_VERIFY(!rel.is_absolute() && std::find(rel.begin(), rel.end(), fs::path("..")) == rel.end(),
+                    "export file name outside the directory: " + f.name);
+      if (rel.has_parent_path()) fs::create_directories(tmp / rel.parent_path());
+      write_file_atomic((tmp / rel).string(), f.content);
+      if (f.executable)
+        fs::permissions(tmp / rel, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                                       fs::perms::others_exec);
+    }
     if (exists) {
       const fs::path old = parent / ("." + stem + ".old-" + std::to_string(::getpid()));
       fs::remove_all(old, ec);

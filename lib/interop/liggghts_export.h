@@ -28,8 +28,9 @@ class Scene;
 namespace hotbed::interop {
 
 struct ExportFile {
-  std::string name;     ///< file name inside the export directory
+  std::string name;     ///< path inside the export directory ("a", "system/b"; no "..", not absolute)
   std::string content;
+  bool executable = false;  ///< mode 0755 (a run script) instead of the default
 };
 
 struct LiggghtsExport {
@@ -51,8 +52,8 @@ LiggghtsExport export_liggghts(const Scene& scene);
 /// variable, quotes, '#'): every other byte becomes '_'. At most 200 characters.
 std::string liggghts_comment_text(const std::string& text);
 
-/// Write the files into `dir` whole or not at all: into a fresh temporary directory beside it,
-/// then one rename. An existing `dir` is refused (InputError) unless `overwrite`, in which case
+/// Write the files into `dir` whole or not at all: into a fresh temporary directory beside it
+/// (subdirectories of the file names created inside it), then one rename. An existing `dir` is refused (InputError) unless `overwrite`, in which case
 /// it is replaced (moved aside, the new one renamed in, the old one removed).
 void write_export_directory(const std::vector<ExportFile>& files, const std::string& dir, bool overwrite);
 

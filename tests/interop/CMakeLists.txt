@@ -20,3 +20,26 @@ hotbed_cli_test(cli_export_liggghts_refused LABELS cli unit
   COMMAND export liggghts ${CMAKE_CURRENT_SOURCE_DIR}/data/settle_small.toml ${CMAKE_CURRENT_BINARY_DIR}/refused_export
           --set dem.planes.tilted.point=[0,0,0.001] --set dem.planes.tilted.normal=[0,1,1]
   EXIT_CODE 2 REGEX "plane wall 'tilted' is not perpendicular to an axis")
+
+# hotbed -> OpenFOAM DPMFoam (docs/scale-out.md): the exporter (label unit) and DPMFoam itself
+# (label interop; needs Debian's openfoam package, and mpirun for interop_dpmfoam_fixed_bed_mpi2).
+# Without DPMFoam / blockMesh the interop tests exit 77 (skipped, with a message).
+hotbed_test(test_openfoam_unit SOURCES test_openfoam.cpp COMPONENTS interop LABELS unit
+            ARGS --run_test=export_case,mapping)
+foreach(t fixed_bed_serial fixed_bed_mpi2 moving_bed_runs)
+  add_test(NAME interop_dpmfoam_${t} COMMAND test_openfoam_unit --run_test=dpmfoam/${t}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(interop_dpmfoam_${t} PROPERTIES LABELS "interop" TIMEOUT 600 SKIP_RETURN_CODE 77)
+endforeach()
+set_tests_properties(interop_dpmfoam_fixed_bed_mpi2 PROPERTIES PROCESSORS 2)
+
+hotbed_cli_test(cli_export_openfoam_no_gas LABELS cli unit
+  COMMAND export openfoam ${CMAKE_CURRENT_SOURCE_DIR}/data/settle_small.toml ${CMAKE_CURRENT_BINARY_DIR}/no_gas_export
+  EXIT_CODE 2 REGEX "the scene has no gas")
+hotbed_cli_test(cli_export_openfoam_bad_scene LABELS cli unit
+  COMMAND export openfoam ${CMAKE_CURRENT_SOURCE_DIR}/data/no_such_scene.toml ${CMAKE_CURRENT_BINARY_DIR}/bad_scene_export
+  EXIT_CODE 2 REGEX "no_such_scene.toml")
+hotbed_cli_test(cli_export_openfoam_bad_value LABELS cli unit
+  COMMAND export openfoam ${CMAKE_CURRENT_SOURCE_DIR}/data/fixed_bed_small.toml ${CMAKE_CURRENT_BINARY_DIR}/bad_value_export
+          --set grid.cells=[0,2,20]
+  EXIT_CODE 2 REGEX "grid.cells")

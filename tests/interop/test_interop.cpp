@@ -33,43 +33,13 @@
 #include "lib/interop/liggghts_export.h"
 #include "lib/sim/check.h"
 #include "lib/sim/simulation.h"
+#include "tests/interop/interop_test_util.h"
 
 using namespace hotbed;
+using namespace hotbed::interop_test;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kData = std::string(HOTBED_SOURCE_DIR) + "/tests/interop/data/";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hotbed_interop_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& s) {
-  std::ofstream o(p);
-  o << s;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream i(p);
-  std::stringstream s;
-  s << i.rdbuf();
-  return s.str();
-}
-
-/// The message of the InputError that f throws ("" if none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 dem::Arrangement read_dump(const fs::path& file, long timestep = -1, std::vector<std::string> classes = {},
                            double box = 0.01, double max_overlap = 0.0) {
@@ -145,10 +115,6 @@ Measures measure(const dem::ParticleSet& ps, double rho) {
     v.push_back({ps.velocity[i].x, ps.velocity[i].y, ps.velocity[i].z});
   }
   return measure(x, ps.diameter, v, rho);
-}
-
-bool have(const std::string& program) {
-  return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
 }
 
 /// Run LIGGGHTS on the exported deck in `dir` (ranks = 1: serial). Returns the exit status.
@@ -463,8 +429,8 @@ BOOST_AUTO_TEST_CASE(whole_or_nothing) {
   interop::write_export_directory({{"c.txt", "C"}}, (dir / "case").string(), true);
   BOOST_CHECK(!fs::exists(dir / "case" / "a.txt"));
   BOOST_CHECK_EQUAL(read(dir / "case" / "c.txt"), "C");
-  // a failure while writing (a file name that is a directory path) leaves nothing behind
-  BOOST_CHECK(!input_error([&] { interop::write_export_directory({{"ok.txt", "1"}, {"no/such/dir.txt", "2"}}, (dir / "bad").string(), false); }).empty());
+  // a failure while writing (a file where a subdirectory must go) leaves nothing behind
+  BOOST_CHECK(!input_error([&] { interop::write_export_directory({{"ok.txt", "1"}, {"ok.txt/dir.txt", "2"}}, (dir / "bad").string(), false); }).empty());
   BOOST_CHECK(!fs::exists(dir / "bad"));
   std::size_t left = 0;
   for (const auto& e : fs::directory_iterator(dir)) left += e.path().filename().string().find(".tmp-") != std::string::npos;
