@@ -287,12 +287,6 @@ OpenFoamExport export_openfoam(const Scene& scene, int ranks) {
                                  "rebound, e and mu of walls.*)");
   if (!scene.children("classes").empty())
     ex.not_carried.push_back("particle classes: one cloud for all (the classes differ only in heat production here)");
-  if (gravity)
-    ex.not_carried.push_back("gas weight: DPMFoam's gas feels rho g on the whole volume, hotbed's on the gas fraction eps rho g; "
-                             "the pressure drops differ by (1 - eps) rho_g g H over a bed of height H (" +
-                             g6((1.0 - (eps_bed > 0 ? eps_bed : 0.4)) * rho_g *
-                                std::sqrt(gs.properties.gravity[0] * gs.properties.gravity[0] + gs.properties.gravity[1] * gs.properties.gravity[1] +
-                                          gs.properties.gravity[2] * gs.properties.gravity[2]) * ztop) + " Pa for this bed)");
   ex.not_carried.push_back("gas_solver.*: DPMFoam solves with PISO (2 correctors, GAMG for p to 1e-8); hotbed's projection method and its tolerances are not carried");
   ex.not_carried.push_back("hotbed's outputs (VTK, CSV time series, profiles, figures, statistics.*, diagnostics.json): DPMFoam writes its time directories");
   ex.not_carried.push_back("alphaMax 0.99: DPMFoam's lower bound on the gas fraction is 1 - alphaMax = 0.01");

@@ -246,7 +246,7 @@ BOOST_AUTO_TEST_CASE(paper_bed_lists_heat_and_maps_contacts) {
   std::string all;
   for (const auto& s : ex.not_carried) all += s + "\n";
   for (const char* e : {"gas_energy:", "particle_energy:", "interphase_heat:", "heat_production:", "tangential contact:", "time.dt_dem:",
-                        "coupling.kernel = trilinear", "gas weight:"})
+                        "coupling.kernel = trilinear"})
     BOOST_CHECK_MESSAGE(all.find(e) != std::string::npos, "not listed: " << e);
   std::string carried;
   for (const auto& s : ex.carried) carried += s + "\n";
@@ -278,6 +278,19 @@ BOOST_AUTO_TEST_CASE(refusals) {
   const std::string m = msg(kData + "settle_small.toml", {});
   BOOST_CHECK_NE(m.find("settle_small.toml"), std::string::npos);
   BOOST_CHECK_NE(m.find("physics.effects"), std::string::npos);
+}
+
+/// Scene text reaches only README.md, sanitized: an OpenFOAM dictionary runs code with #calc and
+/// #include, so the dictionaries hold numbers and names from the scene schema's allowed lists only.
+BOOST_AUTO_TEST_CASE(scene_text_cannot_reach_a_dictionary) {
+  const auto ex = interop::export_openfoam(Scene::from_file(
+      kData + "fixed_bed_small.toml", {"scene.name=\"x #calc \\\"system(touch /tmp/pwned)\\\";\"", "scene.description=\"#include \\\"/etc/passwd\\\"\""}));
+  for (const auto& f : ex.files) {
+    BOOST_CHECK_MESSAGE(f.content.find("#calc") == std::string::npos && f.content.find("#include") == std::string::npos,
+                        f.name << " holds scene text as a directive");
+    if (f.name != "README.md") BOOST_CHECK_MESSAGE(f.content.find("pwned") == std::string::npos, f.name << " holds scene text");
+  }
+  BOOST_CHECK_NE(file(ex, "README.md").find("x _calc _system(touch /tmp/pwned)_;"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(written_whole) {
