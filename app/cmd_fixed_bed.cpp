@@ -200,18 +200,7 @@ class FixedBedCommand : public Command {
 
   int run_profiles(CLI::App& sub, const WallTimer& timer) {
     Scene scene = scene_file_.empty() ? Scene::from_string("", "(defaults)", sets_) : Scene::from_file(scene_file_, sets_);
-    FixedBedProblem p;
-    p.length = scene.reals("domain.size")[2];
-    p.porosity = scene.real("fixed_bed.porosity");
-    p.diameter = scene.real("particles.diameter");
-    p.gas_density = scene.real("gas.density");
-    p.gas_heat_capacity = scene.real("gas.heat_capacity");
-    p.particle_density = scene.real("particles.density");
-    p.particle_heat_capacity = scene.real("particles.heat_capacity");
-    p.superficial_velocity = scene.real("boundary.z_min.velocity");
-    p.inlet_temperature = scene.real("boundary.z_min.temperature");
-    p.initial_temperature = scene.real("particles.initial_temperature");
-    p.heat_production = scene.real("particles.heat_production");
+    FixedBedProblem p = fixed_bed::problem_from_scene(scene);  // everything but h
     double mu = scene.real("gas.viscosity"), k_g = scene.real("gas.conductivity");
     auto given = [&](double& v) {
       for (const auto& o : opts_)

@@ -1,21 +1,34 @@
-// =============================================================================================
-// hotbed tutorial t00: scene files — what a scene says, how it is checked, what runs
-// =============================================================================================
+// hotbed tutorial t00 — scene files: what a scene says, how it is checked, what runs.
 //
 // What it shows
-//   A hotbed scene is a TOML file. Every key it may hold is declared once (type, unit, default,
-//   allowed range), so a scene is checked completely *before* anything runs: a typo, a negative
-//   diameter or a closure that does not exist is refused with one message naming the file, the
-//   line, the key, the value and what is allowed. The scene also names its physics ("effects"),
-//   and only those run.
+//   A hotbed scene is a TOML file. Every key it may hold is declared once in the code (type, unit,
+//   default, allowed range or names; `hotbed scene keys` lists them), so a scene is checked
+//   completely *before* anything runs: a typo, a negative diameter or a closure that does not exist
+//   is refused with one message naming the file, the line, the key, the value and what is allowed.
+//   The scene also names its physics, the "effects", and only those run. The API, step by step:
+//     Scene::from_file(file, sets)   read, apply "key=value" overrides, validate every key
+//     scene.real / .integer / ...    typed access; scene.has(key): given, or its default?
+//     particle_classes, class_counts the [classes.*] tables and how many particles each gets
+//     sim::check_scene(scene)        everything checkable before a step; returns the Pipeline
+//     pipeline.explain()             the stages of one step and the effects acting at each
+//   Builds on: nothing (the first tutorial). Next: t01 (closures, chosen by name in a scene).
 //
 // Sample runs
-//   ./t00_scene_files                    walk through the steps below
-//   ./t00_scene_files --check            also exit 1 if any step does not behave as described
+//   t00_scene_files                                 the scene beside this file (my_scene.toml)
+//   t00_scene_files --check                         what CTest runs: exit 1 if a step misbehaves
+//   t00_scene_files --set arrangement.count=1000    fewer particles: the class counts still add up
+//   t00_scene_files --set classes.active.fraction=0.1 --set classes.inactive.fraction=0.9
+//   t00_scene_files my_copy.toml                    your own copy of the scene
 //
-// Builds on: nothing (the first tutorial). Next: t01_closures.
-// =============================================================================================
-
+// The check (--check)
+//   Each step must behave as the text says, judged against values the program works out on its
+//   own: a key the file does not give reads the default declared in the schema; the class counts
+//   add up to the particle count exactly and each lies within one particle of X_i N; an override
+//   wins over the file; a gas grid is built exactly when the gas_flow effect is named; each of the
+//   bad inputs of step 4 is refused with a message that names its key. Exit 1 if any step fails.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -24,7 +37,10 @@
 #include "lib/core/error.h"
 #include "lib/core/particle_classes.h"
 #include "lib/core/scene.h"
+#include "lib/io/atomic_file.h"
 #include "lib/sim/check.h"
+#include "lib/sim/effects.h"
+#include "tutorials/common/scene_cli.h"
 
 using namespace hotbed;
 
@@ -33,14 +49,75 @@ namespace {
 // A step of the tutorial either behaves as the text says or counts as a failure for --check.
 int failures = 0;
 void expect(bool ok, const std::string& what) {
-  std::cout << (ok ? "  [ok] " : "  [NOT AS EXPECTED] ") << what << "\n";
+  std::cout << (ok ? "   [ok] " : "   [NOT AS EXPECTED] ") << what << "\n";
   if (!ok) ++failures;
 }
 
-// Try to load a scene; return the error message, or "" if it was accepted.
-std::string refusal(const std::string& text, const std::vector<std::string>& sets = {}) {
+// ---- 1. What the scene says ----------------------------------------------------------------------
+// Typed access never guesses: a key absent from the file yields the default its declaration states,
+// and scene.has() tells the two apart. The default is read here a second way, from the schema's
+// declaration itself (SceneSchema::find), to show they are the same value.
+void show_values(const Scene& scene) {
+  std::cout << "1. What " << scene.source_name() << " says\n   name: " << scene.string("scene.name") << "\n";
+  for (const std::string key : {"particles.diameter", "particles.density", "particles.friction", "gas.density"}) {
+    const KeySpec* spec = SceneSchema::instance().find(key);
+    std::printf("   %-20s = %-10g %-8s %s\n", key.c_str(), scene.real(key), spec->unit.c_str(),
+                scene.has(key) ? "(given)" : ("(default " + spec->default_toml + ")").c_str());
+    if (!scene.has(key)) expect(scene.real(key) == std::stod(spec->default_toml), key + " reads its declared default");
+  }
+}
+
+// Particle classes: [classes.NAME] tables with a number fraction and a heat production. The count
+// of each is floor(X_i N) plus one for the classes with the largest remainders, so that the counts
+// add up to N exactly (class_counts); checked here against X_i N itself.
+void show_classes(const Scene& scene) {
+  const auto classes = particle_classes(scene);
+  const long N = scene.integer("arrangement.count");
+  const auto counts = class_counts(classes, N);
+  long sum = 0;
+  double off = 0.0;
+  std::printf("   %zu classes (read in sorted name order: TOML tables are maps), of N = %ld particles:\n", classes.size(), N);
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    std::printf("     %-10s fraction %-6g q = %-9g W/m^3: %ld particles (X N = %.2f)\n", classes[i].name.c_str(),
+                classes[i].fraction, classes[i].heat_production, counts[i], classes[i].fraction * N);
+    sum += counts[i];
+    off = std::max(off, std::fabs(counts[i] - classes[i].fraction * N));
+  }
+  expect(sum == N, "the class counts add up to N exactly");
+  expect(off < 1.0, "each class count lies within one particle of X_i N");
+}
+
+// ---- 2. What runs --------------------------------------------------------------------------------
+// sim::check_scene builds the Pipeline from physics.effects, refuses an effect whose prerequisites
+// are not named, and checks everything else that can be known before a step (time steps against
+// their stability limits, the particles fitting in the box, ...). Only the named effects run.
+void show_pipeline(const Scene& scene) {
+  std::cout << "\n2. What runs (sim::check_scene, pipeline.explain())\n";
+  const sim::Pipeline pipeline = sim::check_scene(scene);
+  std::cout << pipeline.explain();
+  const auto named = scene.strings("physics.effects");
+  const bool gas_named = std::find(named.begin(), named.end(), "gas_flow") != named.end();
+  expect(pipeline.gas() == gas_named, gas_named ? "gas_flow is named: a gas grid is built"
+                                                : "gas_flow is not named: no gas grid is built");
+}
+
+// ---- 3. Overrides --------------------------------------------------------------------------------
+// `--set key=value` changes any key for one run, validated exactly like the file; a later --set
+// wins over an earlier one, and every --set over the file.
+void show_override(const std::string& file, std::vector<std::string> sets) {
+  std::cout << "\n3. Overrides\n";
+  sets.push_back("particles.density=2500");
+  const Scene denser = Scene::from_file(file, sets);
+  std::cout << "   --set particles.density=2500 gives " << denser.real("particles.density") << " kg/m^3\n";
+  expect(denser.real("particles.density") == 2500.0, "the override takes effect");
+}
+
+// ---- 4. Refusals ---------------------------------------------------------------------------------
+// Each bad input gets one message with its file (or the --set that brought it), line, key, value and
+// what is allowed. `hotbed run` and `hotbed scene check` print the same messages and exit with 2.
+std::string refusal(const std::string& file, const std::string& text, const std::vector<std::string>& sets) {
   try {
-    const Scene s = Scene::from_string(text, "my_scene.toml", sets);
+    const Scene s = text.empty() ? Scene::from_file(file, sets) : Scene::from_string(text, "bad_scene.toml", sets);
     sim::check_scene(s);
   } catch (const InputError& e) {
     return e.what();
@@ -48,87 +125,73 @@ std::string refusal(const std::string& text, const std::vector<std::string>& set
   return "";
 }
 
+void show_refusals(const std::string& file, const std::vector<std::string>& sets) {
+  std::cout << "\n4. Bad input is refused before anything runs\n";
+  struct Bad {
+    std::string text;                // a scene held in memory; empty: the scene file with one more --set
+    std::string set, key;
+  };
+  const std::vector<Bad> bad = {
+      {"", "particles.diameter=-1e-3", "particles.diameter"},
+      {"", "gas.viscosty=1e-5", "gas.viscosty"},
+      {"", "particles.restitution=1.5", "particles.restitution"},
+      {"", "closures.drag=stokes", "closures.drag"},
+      {"", "physics.effects=[\"contacts\"]", "physics.effects"},
+      {"", "classes.active.fraction=0.5", "classes"},
+      {"", "time.dt_dem=0", "time.dt_dem"},
+      {"[gas]\nviscosty = 1e-5\n", "", "gas.viscosty"},
+      {"[particles]\ndiameter = \"1 mm\"\n", "", "particles.diameter"},
+  };
+  for (const auto& b : bad) {
+    std::vector<std::string> s = sets;
+    if (!b.set.empty()) s.push_back(b.set);
+    const std::string msg = refusal(file, b.text, s);
+    std::cout << "   " << (b.set.empty() ? "a file with " + b.key : "--set " + b.set) << ":\n     "
+              << (msg.empty() ? "(accepted!)" : msg) << "\n";
+    expect(!msg.empty() && msg.find(b.key) != std::string::npos, "refused, naming " + b.key);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const bool check = argc > 1 && std::string(argv[1]) == "--check";
+    // ---- Options ------------------------------------------------------------------------------
+    // The command line t09-t13 share (tutorials/common/scene_cli.h): the scene file (default: the
+    // one beside this source), --set key=value, --output, --check.
+    CLI::App app{"t00: scene files: what a scene says, how it is checked, what runs"};
+    tutorials::SceneCli cli;
+    tutorials::add_scene_options(app, cli, T00_SCENE_FILE, "exit 1 unless every step behaves as described");
+    if (const int code = tutorials::parse(app, argc, argv); code >= 0) return code;
+    tutorials::use_check_settings(cli, "t00", {});
 
-    // -----------------------------------------------------------------------------------------
-    // 1. Set up: a small scene. Keys not given take their documented defaults (see
-    //    `hotbed scene keys`): here only the box, the particle classes and the effects are set.
-    // -----------------------------------------------------------------------------------------
-    const std::string scene_text = R"(
-[scene]
-name = "tutorial"
+    // ---- Set up: read and validate the scene ----------------------------------------------------
+    const Scene scene = Scene::from_file(cli.scene_file, cli.sets);
+    show_values(scene);
+    show_classes(scene);
 
-[domain]
-size = [0.08, 0.01, 0.2]
+    // ---- The pipeline, an override, the refusals ------------------------------------------------
+    show_pipeline(scene);
+    show_override(cli.scene_file, cli.sets);
+    show_refusals(cli.scene_file, cli.sets);
 
-[physics]
-effects = ["particle_motion", "gravity", "contacts", "rotation"]
+    // ---- Output: the scene as it was read, after the overrides ----------------------------------
+    // scene.to_toml() is what `hotbed run` copies into its output directory beside the results, so
+    // that a run's directory says what ran. Written whole or not at all (a temporary name, renamed).
+    const std::string out = cli.output.empty() ? scene.string("output.directory") : cli.output;
+    make_directories(out);
+    write_file_atomic(out + "/scene_as_read.toml", scene.to_toml());
+    std::cout << "\nwrote " << out << "/scene_as_read.toml (the scene after the overrides)\n";
 
-[classes.inactive]
-fraction = 0.98
-[classes.active]
-fraction = 0.02
-heat_production = 3.335e7
-)";
-    std::cout << "1. A scene with two particle classes and four effects\n";
-    const Scene scene = Scene::from_string(scene_text, "my_scene.toml");
-    std::cout << "   gas density (default)  : " << scene.real("gas.density") << " kg/m^3\n"
-              << "   particle diameter      : " << scene.real("particles.diameter") << " m\n"
-              << "   friction (paper: none) : " << scene.real("particles.friction") << "\n";
-    const auto classes = particle_classes(scene);
-    for (const auto& c : classes)
-      std::cout << "   class " << c.name << ": fraction " << c.fraction << ", q = " << c.heat_production << " W/m^3\n";
-    expect(classes.size() == 2, "two classes are read");
-    const auto counts = class_counts(classes, 37225);
-    std::cout << "   of 37,225 particles: " << counts[0] << " " << classes[0].name << ", " << counts[1] << " "
-              << classes[1].name << "\n";
-    expect(counts[0] + counts[1] == 37225, "class counts add up exactly");
-
-    // -----------------------------------------------------------------------------------------
-    // 2. The pipeline: only the named effects run. Without a gas effect no grid is built and no
-    //    pressure equation is solved.
-    // -----------------------------------------------------------------------------------------
-    std::cout << "\n2. What runs\n";
-    const sim::Pipeline pipeline = sim::check_scene(scene);
-    std::cout << pipeline.explain();
-    expect(!pipeline.gas(), "no gas phase is built for a DEM-only scene");
-
-    // -----------------------------------------------------------------------------------------
-    // 3. Command-line overrides: `--set key=value` changes any value, validated like the file.
-    // -----------------------------------------------------------------------------------------
-    std::cout << "\n3. Overrides\n";
-    const Scene denser = Scene::from_string(scene_text, "my_scene.toml", {"particles.density=2500"});
-    std::cout << "   --set particles.density=2500 gives " << denser.real("particles.density") << " kg/m^3\n";
-    expect(denser.real("particles.density") == 2500.0, "the override takes effect");
-
-    // -----------------------------------------------------------------------------------------
-    // 4. Refusals: each bad scene gets one message with file, line, key, value and what is
-    //    allowed. (The same messages come from `hotbed run` and `hotbed scene check`, exit code 2.)
-    // -----------------------------------------------------------------------------------------
-    std::cout << "\n4. Bad scenes are refused before anything runs\n";
-    struct Bad { std::string text; std::vector<std::string> sets; std::string key; };
-    const std::vector<Bad> bad = {
-        {"[particles]\ndiameter = -1e-3\n", {}, "particles.diameter"},
-        {"[gas]\nviscosty = 1e-5\n", {}, "gas.viscosty"},
-        {"[particles]\nrestitution = 1.5\n", {}, "particles.restitution"},
-        {"[physics]\neffects = [\"contacts\"]\n", {}, "physics.effects"},
-        {"[classes.a]\nfraction = 0.5\n", {}, "classes"},
-        {"", {"time.dt_dem=0"}, "time.dt_dem"},
-    };
-    for (const auto& b : bad) {
-      const std::string msg = refusal(b.text, b.sets);
-      std::cout << "   " << (msg.empty() ? "(accepted!)" : msg) << "\n";
-      expect(!msg.empty() && msg.find(b.key) != std::string::npos, "refused, naming " + b.key);
-    }
-
-    std::cout << "\n" << (failures ? "some steps did not behave as described" : "all steps behaved as described") << "\n";
-    return check && failures ? 1 : 0;
-  } catch (const std::exception& e) {
-    std::cerr << "t00_scene_files: " << e.what() << "\n";
+    std::cout << "\ncheck: " << (failures ? std::to_string(failures) + " step(s) did not behave as described: FAIL"
+                                          : "every step behaved as described: PASS")
+              << "\n";
+    return cli.check && failures ? 1 : 0;
+  } catch (const InputError& e) {
+    std::cerr << "t00_scene_files: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "t00_scene_files: internal error: " << e.what() << "\n";
+    return 3;
   }
 }

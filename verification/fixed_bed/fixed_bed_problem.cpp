@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "lib/core/error.h"
+#include "lib/core/scene.h"
 
 namespace hotbed::fixed_bed {
 namespace {
@@ -67,6 +68,22 @@ FixedBedProblem::Temperatures FixedBedProblem::temperatures(double z, double t,
   const double dT = inlet_temperature - initial_temperature, dq = particle_excess();
   return {initial_temperature + dT * p.base.gas + dq * p.per_sigma.gas,
           initial_temperature + dT * p.base.particle + dq * p.per_sigma.particle};
+}
+
+FixedBedProblem problem_from_scene(const Scene& scene) {
+  FixedBedProblem p;
+  p.length = scene.reals("domain.size")[2];
+  p.porosity = scene.real("fixed_bed.porosity");
+  p.diameter = scene.real("particles.diameter");
+  p.gas_density = scene.real("gas.density");
+  p.gas_heat_capacity = scene.real("gas.heat_capacity");
+  p.particle_density = scene.real("particles.density");
+  p.particle_heat_capacity = scene.real("particles.heat_capacity");
+  p.superficial_velocity = scene.real("boundary.z_min.velocity");
+  p.inlet_temperature = scene.real("boundary.z_min.temperature");
+  p.initial_temperature = scene.real("particles.initial_temperature");
+  p.heat_production = scene.real("particles.heat_production");
+  return p;
 }
 
 }  // namespace hotbed::fixed_bed

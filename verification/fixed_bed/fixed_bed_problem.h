@@ -10,6 +10,10 @@
 
 #include "verification/fixed_bed/schumann.h"
 
+namespace hotbed {
+class Scene;
+}
+
 namespace hotbed::fixed_bed {
 
 struct FixedBedProblem {
@@ -48,5 +52,11 @@ struct FixedBedProblem {
   };
   Temperatures temperatures(double z, double t, const QuadratureOptions& q = {}) const;
 };
+
+/// The bed a scene describes (the keys of verification/fixed_bed/scene_keys.cpp): L = domain.size[2],
+/// eps = fixed_bed.porosity, d, rho_p, C_pp, T0 and q from particles.*, rho_g and C_pg from gas.*, U
+/// and T_in from boundary.z_min. Everything but h, which the caller sets (fixed_bed.h, or a Nusselt
+/// closure at Re = rho_g d U / mu); not validated here, since h is still missing.
+FixedBedProblem problem_from_scene(const Scene& scene);
 
 }  // namespace hotbed::fixed_bed
