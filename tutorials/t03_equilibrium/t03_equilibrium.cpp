@@ -26,7 +26,8 @@
 //   t03_equilibrium --check                                what CTest runs: exit 1 if a Table 5 row misses
 //   t03_equilibrium --set equilibrium.voidage=0.40         h at the settled bed's voidage: T_p2 drops
 //   t03_equilibrium --set classes.active.fraction=0.05 --set classes.inactive.fraction=0.95
-//   t03_equilibrium --set classes.active.heat_production=6.67e6    a production ratio of 10, not 50
+//   t03_equilibrium --set classes.active.heat_production=6.67e6 --set classes.inactive.heat_production=5.4449e5
+//                                                          a production ratio of 10 instead of 50, the same mean
 //
 // The check (--check)
 //   Against two independent values: (1) the paper's Table 5 (as printed, typed in by hand in
