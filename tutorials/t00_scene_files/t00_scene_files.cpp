@@ -11,6 +11,7 @@
 //     particle_classes, class_counts the [classes.*] tables and how many particles each gets
 //     sim::check_scene(scene)        everything checkable before a step; returns the Pipeline
 //     pipeline.explain()             the stages of one step and the effects acting at each
+//     sim::Simulation(scene, pipeline)  builds what the effects need and places the particles
 //   Builds on: nothing (the first tutorial). Next: t01 (closures, chosen by name in a scene).
 //
 // Sample runs
@@ -23,7 +24,8 @@
 // The check (--check)
 //   Each step must behave as the text says, judged against values the program works out on its
 //   own: a key the file does not give reads the default declared in the schema; the class counts
-//   add up to the particle count exactly and each lies within one particle of X_i N; an override
+//   add up to the particle count exactly and each lies within one particle of X_i N, and the
+//   Simulation places as many particles of each class (counted by their heat production); an override
 //   wins over the file; a gas grid is built exactly when the gas_flow effect is named; each of the
 //   bad inputs of step 4 is refused with a message that names its key. Exit 1 if any step fails.
 #include <CLI/CLI.hpp>
@@ -38,8 +40,11 @@
 #include "lib/core/particle_classes.h"
 #include "lib/core/scene.h"
 #include "lib/io/atomic_file.h"
+#include "lib/io/gnuplot.h"
 #include "lib/sim/check.h"
 #include "lib/sim/effects.h"
+#include "lib/sim/simulation.h"
+#include "lib/sim/state.h"
 #include "tutorials/common/scene_cli.h"
 
 using namespace hotbed;
@@ -91,14 +96,15 @@ void show_classes(const Scene& scene) {
 // sim::check_scene builds the Pipeline from physics.effects, refuses an effect whose prerequisites
 // are not named, and checks everything else that can be known before a step (time steps against
 // their stability limits, the particles fitting in the box, ...). Only the named effects run.
-void show_pipeline(const Scene& scene) {
+sim::Pipeline show_pipeline(const Scene& scene) {
   std::cout << "\n2. What runs (sim::check_scene, pipeline.explain())\n";
-  const sim::Pipeline pipeline = sim::check_scene(scene);
+  sim::Pipeline pipeline = sim::check_scene(scene);
   std::cout << pipeline.explain();
   const auto named = scene.strings("physics.effects");
   const bool gas_named = std::find(named.begin(), named.end(), "gas_flow") != named.end();
   expect(pipeline.gas() == gas_named, gas_named ? "gas_flow is named: a gas grid is built"
                                                 : "gas_flow is not named: no gas grid is built");
+  return pipeline;
 }
 
 // ---- 3. Overrides --------------------------------------------------------------------------------
@@ -152,6 +158,41 @@ void show_refusals(const std::string& file, const std::vector<std::string>& sets
   }
 }
 
+// ---- 5. The bed the scene builds ------------------------------------------------------------------
+// sim::Simulation builds what the named effects need and places the particles (arrangement.*: a
+// lattice by default), each with its class's heat production; no step is taken here. The picture
+// shows the particles of the front tenth of the depth (all of them would hide one another) in the
+// x-z plane, coloured by heat production: the 2 % active ones are spread through the bed. The check
+// counts the particles of each class the Simulation made, all of them, against class_counts.
+void draw_bed(const Scene& scene, const sim::Pipeline& pipeline, const std::string& png) {
+  std::cout << "\n5. The bed the scene builds (sim::Simulation, before its first step)\n";
+  const sim::Simulation simulation(scene, pipeline, &std::cerr);
+  const auto& ps = simulation.state().particles->dem->particles();
+  const auto classes = particle_classes(scene);
+  const auto counts = class_counts(classes, static_cast<long>(ps.size()));
+  MapFigure f;
+  f.kind = MapFigure::Kind::points;
+  f.title = scene.string("scene.name") + ": particles with y < D/10 before the first step, colour: q [W/m^3]";
+  f.point_size = 0.6;
+  const auto size = scene.reals("domain.size");
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.position[i].y < 0.1 * size[1])
+      f.x.push_back(ps.position[i].x), f.y.push_back(ps.position[i].z), f.v.push_back(ps.heat_production[i]);
+  f.xrange = {0.0, size[0]};
+  double top = 0.0;
+  for (const auto& p : ps.position) top = std::max(top, p.z);
+  f.yrange = {0.0, std::max(1.2 * top, 1e-3)};
+  const bool drawn = render_maps_png({f}, 1, 1, png, 1000, 700);
+  std::printf("   %zu particles placed, highest centre at z = %.4g m; %zu of them in the picture%s\n", ps.size(), top,
+              f.x.size(), drawn ? (", " + png).c_str() : "");
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const long n = static_cast<long>(std::count(ps.heat_production.begin(), ps.heat_production.end(), classes[c].heat_production));
+    std::printf("   particles with q = %g W/m^3: %ld (class %s: %ld)\n", classes[c].heat_production, n, classes[c].name.c_str(),
+                counts[c]);
+    expect(n == counts[c], "the simulation made " + std::to_string(counts[c]) + " particles of class " + classes[c].name);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,15 +212,16 @@ int main(int argc, char** argv) {
     show_classes(scene);
 
     // ---- The pipeline, an override, the refusals ------------------------------------------------
-    show_pipeline(scene);
+    const sim::Pipeline pipeline = show_pipeline(scene);
     show_override(cli.scene_file, cli.sets);
     show_refusals(cli.scene_file, cli.sets);
+    const std::string out = cli.output.empty() ? scene.string("output.directory") : cli.output;
+    make_directories(out);
+    draw_bed(scene, pipeline, out + "/bed.png");
 
     // ---- Output: the scene as it was read, after the overrides ----------------------------------
     // scene.to_toml() is what `hotbed run` copies into its output directory beside the results, so
     // that a run's directory says what ran. Written whole or not at all (a temporary name, renamed).
-    const std::string out = cli.output.empty() ? scene.string("output.directory") : cli.output;
-    make_directories(out);
     write_file_atomic(out + "/scene_as_read.toml", scene.to_toml());
     std::cout << "\nwrote " << out << "/scene_as_read.toml (the scene after the overrides)\n";
 

@@ -228,8 +228,8 @@ int check_limits(const std::vector<std::unique_ptr<DragClosure>>& drags) {
 
 // ---- Compute: Nusselt and conductivity -----------------------------------------------------------
 // Nusselt across Re at fixed eps and Pr: at Re -> 0 the packed-bed correlations (Gunn, Tavassoli,
-// Sun) keep a conduction floor that depends on eps; the single-sphere ones (Ranz-Marshall, and
-// Wakao-Kaguei) tend to 2.
+// Sun) keep a conduction floor that depends on eps; Ranz-Marshall (a single sphere) and
+// Wakao-Kaguei (a packed-bed fit of the same form, 2 + c Re^0.6 Pr^(1/3)) tend to 2.
 void nusselt_table(const std::vector<std::unique_ptr<NusseltClosure>>& nus, const OperatingPoint& op, const std::string& dir) {
   const std::vector<double> Re_grid = {0.0, 0.1, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0};
   std::printf("\n5. Nusselt Nu(eps = %.3g, Re, Pr = %.3g)   (* = outside the declared validity)\n   %-30s", op.eps_nu, op.Pr, "");
