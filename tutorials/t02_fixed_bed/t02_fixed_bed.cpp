@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
     tutorials::add_scene_options(app, cli, T02_SCENE_FILE,
                                  "exit 1 unless the two solutions agree within 1e-4 in theta at every node and time "
                                  "and the method of lines converges with order >= 1.8");
-    app.add_option("--compare-time", t_compare, "time of the inlet-velocity comparison [s]")->check(CLI::PositiveNumber);
+    app.add_option("--compare-time", t_compare, "time of the inlet-velocity comparison [s]")->check(CLI::Range(0.001, 1.0e4));
     if (const int code = tutorials::parse(app, argc, argv); code >= 0) return code;
     tutorials::use_check_settings(cli, "t02", {});
     WallTimer wall;
