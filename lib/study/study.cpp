@@ -12,6 +12,7 @@
 #include "lib/sim/check.h"
 #include "lib/sim/simulation.h"
 #include "lib/study/child.h"
+#include "lib/study/derived.h"
 #include "lib/study/json_read.h"
 #include "lib/study/vary.h"
 
@@ -106,6 +107,7 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
     try {
       Scene scene = Scene::from_file(o.scene_file, sets);
       const sim::Pipeline pipeline = sim::check_scene(scene, o.end_time, "--end-time");
+      if (is_derived_metric(o.metric)) check_derived_metric(o.metric, scene, o.end_time);
       if (dry.type() == Json::Type::null) {
         // The summary's shape, from the first run that builds (not stepped): the metric is checked
         // before anything runs. A combination that stops in its setup (exit 1, e.g. a porosity out of
@@ -144,7 +146,7 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
     if (metric.empty())
       throw InputError::at("command line", 0, "--metric", "(default)", "none of the default quantities (" +
                            join(default_metrics()) + ") is in this scene's summary", "one of: " + join(paths, 200));
-  } else {
+  } else if (!is_derived_metric(metric)) {
     const Json* m = dry.at_path(metric);
     if (!m || m->type() != Json::Type::number)
       throw InputError::at("command line", 0, "--metric", metric, "is not a number in this scene's summary.json",
@@ -208,11 +210,17 @@ StudyTable run_scene_study(const SceneStudyOptions& o, std::vector<std::string>&
       if (row.message.empty()) row.message = "exit code " + std::to_string(row.exit_code) + ", no message";
     } else {
       try {
-        const Json summary = read_json_file(dir + "/summary.json");
-        const Json* m = summary.at_path(metric);
-        if (m && m->type() == Json::Type::number) row.metric = m->number();
-        else row.message = "summary.json has no number at " + metric;
-      } catch (const InputError& e) {
+        if (is_derived_metric(metric)) {
+          std::vector<std::string> sets = o.sets;
+          for (const auto& [k, v] : combos[i]) sets.push_back(k + "=" + v);
+          row.metric = derived_metric(metric, Scene::from_file(o.scene_file, sets), dir);
+        } else {
+          const Json summary = read_json_file(dir + "/summary.json");
+          const Json* m = summary.at_path(metric);
+          if (m && m->type() == Json::Type::number) row.metric = m->number();
+          else row.message = "summary.json has no number at " + metric;
+        }
+      } catch (const Error& e) {
         row.message = e.what();
       }
     }

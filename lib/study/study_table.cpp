@@ -97,7 +97,8 @@ void compute_order(StudyTable& t) {
     std::string g;
     for (size_t k : varying)
       if (k != kr) g += (g.empty() ? "" : ", ") + t.keys[k] + "=" + t.rows[i].values[k];
-    if (!members.count(g)) group_names.push_back(g);
+    // a group is named once, also when its first run failed (it then has no member yet)
+    if (std::find(group_names.begin(), group_names.end(), g) == group_names.end()) group_names.push_back(g);
     if (t.rows[i].ok()) members[g].push_back(i);
   }
   for (const auto& g : group_names) {

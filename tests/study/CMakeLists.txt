@@ -40,3 +40,20 @@ study_test(study_bad_empty_value EXPECT 2 CHECK no_runs REGEX "--vary time.dt_ga
 study_test(study_bad_metric EXPECT 2 CHECK no_runs
   REGEX "'--metric' = T_p_mean_K: is not a number.*allowed: one of:.*final_gas.pressure_drop_Pa"
   ARGS ${column} --vary time.dt_gas=2e-3,1e-3 --metric T_p_mean_K ${small})
+
+# A derived metric (lib/study/derived.h) that the scene cannot give: refused before any run, naming
+# the key it needs; an unknown derived name is refused with the list.
+study_test(study_bad_derived_metric_no_ramp EXPECT 2 CHECK no_runs
+  REGEX "boundary.z_min.ramp_time.*is needed by --metric derived.u_mf_m_per_s.*allowed: boundary.z_min.type = .velocity_inlet. with ramp_time > 0"
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/studies/min_fluidization.toml --set boundary.z_min.ramp_time=0
+       --vary time.dt_gas=2e-4,1e-4 --metric derived.u_mf_m_per_s)
+study_test(study_bad_derived_metric_unknown EXPECT 2 CHECK no_runs
+  REGEX "'--metric' = derived.u_mf: is not a derived metric.*derived.u_mf_m_per_s, derived.u_mf_vs_drag"
+  ARGS ${column} --vary time.dt_gas=2e-3,1e-3 --metric derived.u_mf ${small})
+# The shipped settling study (docs/studies/settling.md) at a tiny size, 4 runs of about 0.2 s CPU:
+# every run's terminal velocity within 1 % of the drag law's own, solved independently
+# (docs/studies/drag_law_predictions.py terminal: 0.0244063604258 m/s).
+study_test(study_settling_terminal EXPECT 0 CHECK settling
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/studies/settling.toml --vary coupling.kernel=centroid,trilinear
+       --vary time.dt_gas=4e-3,2e-3 --set time.dt_dem=1e-3 --set output.figures=false --end-time 0.16
+       --metric final_particles.max_speed_m_per_s --exact 0.0244063604258 --cost cpu --format json)

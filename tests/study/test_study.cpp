@@ -1,6 +1,7 @@
 // Unit tests of `hotbed study` (lib/study): the Pareto front, the observed orders (successive and
 // Richardson) and the refinement ratio on hand-computed values, the --vary parser and the grid of
-// runs, and the table built from a verification result. The end-to-end runs are the CLI tests in
+// runs, the table built from a verification result, and the derived metric u_mf (read off a
+// synthetic ramp; a drag law's own u_mf against Ergun's equation solved in closed form). The end-to-end runs are the CLI tests in
 // tests/study/CMakeLists.txt.
 #define BOOST_TEST_MODULE study
 #include <boost/test/unit_test.hpp>
@@ -11,6 +12,7 @@
 
 #include "lib/core/error.h"
 #include "lib/core/json.h"
+#include "lib/study/derived.h"
 #include "lib/study/study.h"
 #include "lib/study/study_table.h"
 #include "lib/study/vary.h"
@@ -210,4 +212,59 @@ BOOST_AUTO_TEST_CASE(table_from_a_verification_result) {
   BOOST_TEST(tl.order.groups[0].observed == 1.0, boost::test_tools::tolerance(1e-9));
   BOOST_CHECK_THROW(table_from_verification({{"demo_case", result}}, "nope"), InputError);
   BOOST_CHECK_THROW(table_from_verification({{"empty", Json::object()}}, ""), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(a_group_whose_first_run_failed_is_named_once) {
+  // The coarsest run failed (e.g. refused by a stability limit at run time): the group still has
+  // one order entry, not one per row.
+  StudyTable t;
+  t.keys = {"time.dt_gas"};
+  const std::vector<std::string> dts{"8e-4", "4e-4", "2e-4", "1e-4"};
+  for (size_t i = 0; i < dts.size(); ++i) {
+    StudyRow r;
+    r.run = "run_00" + std::to_string(i);
+    r.values = {dts[i]};
+    r.wall_s = 1.0 + static_cast<double>(i);
+    if (i == 0) {
+      r.exit_code = 2;
+      r.message = "time step exceeds the CFL limit";
+    } else {
+      r.metric = 1.0 + 1e-3 * std::stod(dts[i]) / 1e-4;
+    }
+    t.rows.push_back(r);
+  }
+  t.reference = 1.0;
+  evaluate(t);
+  BOOST_REQUIRE_EQUAL(t.order.groups.size(), 1u);
+  BOOST_TEST(t.order.groups[0].runs.size() == 3u);
+  BOOST_TEST(t.order.groups[0].observed == 1.0, boost::test_tools::tolerance(1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(u_mf_read_off_a_synthetic_ramp) {
+  // dp = a U + b U^2 up to the bed weight W, then swinging about W by +-25 % (slugs): the read-off
+  // recovers the intersection (-a + sqrt(a^2 + 4 b W)) / (2 b) exactly (the branch is exactly
+  // quadratic, and the swings are not used).
+  const double a = 100.0, b = 400.0, W = 40.0;
+  const double umf = (-a + std::sqrt(a * a + 4.0 * b * W)) / (2.0 * b);
+  std::vector<double> U, dp;
+  for (int k = 0; k <= 350; ++k) {
+    const double u = 1e-3 * k;
+    U.push_back(u);
+    dp.push_back(u < umf ? a * u + b * u * u : W * (1.0 + 0.25 * std::sin(0.5 * k)));
+  }
+  BOOST_TEST(read_off_u_mf(U, dp, W) == umf, boost::test_tools::tolerance(1e-9));
+  // A ramp that ends before the bed fluidizes: refused with a message, not a number.
+  BOOST_CHECK_THROW(read_off_u_mf(U, dp, 2.0 * W), Error);
+}
+
+BOOST_AUTO_TEST_CASE(drag_law_u_mf_is_ergun_for_the_ergun_closure) {
+  // The paper's particles and gas at eps = 0.40 (docs/paper_notes.md item 12: Ergun gives 0.262 m/s):
+  // 150 mu phi^2 U / (eps^3 d^2) + 1.75 phi rho_g U^2 / (eps^3 d) = phi (rho_p - rho_g) g, solved
+  // as a quadratic, against the bisection on the registered ergun_1952 closure.
+  const double eps = 0.40, phi = 0.60, d = 9.95e-4, rho_p = 667.0, rho_g = 1.49, mu = 1.0e-5, g = 9.81;
+  const double A = 1.75 * phi * rho_g / (eps * eps * eps * d), B = 150.0 * mu * phi * phi / (eps * eps * eps * d * d),
+               C = phi * (rho_p - rho_g) * g;
+  const double u_ergun = (-B + std::sqrt(B * B + 4.0 * A * C)) / (2.0 * A);
+  BOOST_TEST(drag_law_u_mf("ergun_1952", eps, d, rho_p, rho_g, mu, g) == u_ergun, boost::test_tools::tolerance(1e-10));
+  BOOST_TEST(u_ergun == 0.262, boost::test_tools::tolerance(0.01));
 }
