@@ -13,12 +13,16 @@ shift || true
 harnesses=("$@")
 [ "${#harnesses[@]}" -gt 0 ] || harnesses=(scene csv checkpoint)
 build="${HOTBED_FUZZ_BUILD:-$here/build-fuzz}"
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
-targets=()
-for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
-cmake --build "$build" --target "${targets[@]}" -j"$(nproc)"
+# HOTBED_FUZZ_NO_BUILD=1: the harnesses are already built in HOTBED_FUZZ_BUILD (scripts/sanitize.sh
+# --smoke builds them beside the instrumented tests and calls this script so).
+if [ "${HOTBED_FUZZ_NO_BUILD:-0}" != 1 ]; then
+  flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
+  targets=()
+  for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
+  cmake --build "$build" --target "${targets[@]}" -j"$(nproc)"
+fi
 
 seeds="$build/fuzz-seeds"
 rm -rf "$seeds" && mkdir -p "$seeds/scene" "$seeds/csv" "$seeds/checkpoint"

@@ -23,3 +23,18 @@ hotbed_generated_doc_test(docs_closures_catalogue_up_to_date docs/closures_catal
 
 add_test(NAME docs_citations_stand_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_citations.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_citations_stand_alone PROPERTIES LABELS "unit;docs")
+
+# The verification report: `hotbed verify --all --quick --exclude ... --report DIR` is made in the build tree
+# (the fixture, which also fails if a case fails), then the committed docs/verification/report.json
+# is compared with it (same cases, pass flags and numbers to 1e-3; times and paths not compared).
+# The minimum-fluidization case is left out here: it pours and ramps a bed for minutes even in its
+# quick form (its own test has the label long).
+add_test(NAME docs_verification_report_generate
+  COMMAND hotbed verify --all --quick --exclude coupling_min_fluidization
+          --report ${CMAKE_CURRENT_BINARY_DIR}/verification-report
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(docs_verification_report_generate PROPERTIES LABELS "docs;verification"
+  FIXTURES_SETUP verification_report TIMEOUT 900)
+hotbed_test(test_verification_report SOURCES test_verification_report.cpp COMPONENTS core io verification_common
+  LABELS unit docs)
+set_tests_properties(test_verification_report PROPERTIES FIXTURES_REQUIRED verification_report)

@@ -93,5 +93,5 @@ BOOST_AUTO_TEST_CASE(committed_report_is_current) {
   BOOST_CHECK_MESSAGE(diff.empty(),
                       diff.size() << " difference(s) between docs/verification/report.json and what the code gives now "
                       "(the first listed above); regenerate the committed report with\n"
-                      "    build/hotbed verify --all --quick --report docs/verification");
+                      "    build/hotbed verify --all --quick --exclude coupling_min_fluidization --report docs/verification");
 }

@@ -107,8 +107,8 @@ std::vector<std::string> report_headline(const Json& r) {
     return out;
   }
   for (const auto& [k, v] : r.members()) {
-    if (v.type() != Json::Type::number || machine_dependent(k) || is_count(k) || k == "tolerance" ||
-        k == "observed_order" || k == "expected_order")
+    if (v.type() != Json::Type::number || machine_dependent(k) || is_count(k) ||
+        k.find("tolerance") != std::string::npos || k == "observed_order" || k == "expected_order")
       continue;
     out.push_back(k + " = " + fmt(v.number()));
   }
@@ -150,8 +150,16 @@ void write_report(const std::string& dir, const std::string& command, const std:
       if (const Json* x = r.find("expected_order"); x && x->type() == Json::Type::number)
         order += " (" + fmt(x->number()) + ")";
     }
-    std::string tol = "-";
+    // The tolerance: "tolerance" itself, else every number whose key names one (tolerance_K, ...).
+    std::string tol;
     if (const Json* t = r.find("tolerance"); t && t->type() == Json::Type::number) tol = fmt(t->number());
+    else
+      for (const auto& [k, v] : r.members())
+        if (v.type() == Json::Type::number && k.find("tolerance") != std::string::npos) {
+          if (!tol.empty()) tol += "; ";
+          tol += k + " = " + fmt(v.number());
+        }
+    if (tol.empty()) tol = "-";
     std::string wall = "-";
     if (const Json* w = r.find("wall_s"); w && w->type() == Json::Type::number) wall = fmt(w->number());
     std::vector<std::string> figures;

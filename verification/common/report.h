@@ -19,8 +19,9 @@ struct ReportEntry {
 };
 
 /// The headline of one result: the error it asserts (the finest level's primary norm of a
-/// convergence study, else every top-level number but times and counts), its observed order
-/// against the expected one, and its tolerance. Each item is "key = value" with 4 digits.
+/// convergence study, else every top-level number but times, counts and tolerances). Each item is
+/// "key = value" with 4 digits. (The report's other columns give the observed order against the
+/// expected one and the tolerances.)
 std::vector<std::string> report_headline(const Json& result);
 
 /// Write DIR/report.md and DIR/report.json (atomically). `command` is the command line that made
