@@ -16,6 +16,7 @@
 
 #include "app/command.h"
 #include "lib/core/error.h"
+#include "lib/dem/threads.h"
 #include "lib/core/registry.h"
 #include "lib/paper/paper_study.h"
 
@@ -44,6 +45,7 @@ class PaperCommand : public Command {
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     jobs_ = static_cast<int>(hw);
     sub.add_option("--jobs", jobs_, "runs side by side (default: the cores there are)")->check(CLI::Range(1, 64));
+    sub.add_option("--threads", threads_, "threads of each run (default: HOTBED_THREADS, else the cores / --jobs)")->check(CLI::Range(1, dem::max_threads()));
     sub.add_flag("--force", force_, "rerun every selected case even if its output is up to date");
     sub.add_flag("--report-only", report_only_, "run nothing; analyse and draw what is in --output");
     add_format_option(sub, format_);
@@ -64,6 +66,7 @@ class PaperCommand : public Command {
     o.cases = cases_;
     o.end_time = end_time_;
     o.jobs = jobs_;
+    dem::share_threads_with_children(threads_, jobs_, std::cerr);
     o.force = force_;
     o.run = !report_only_;
     o.log = &std::cerr;
@@ -79,7 +82,7 @@ class PaperCommand : public Command {
   std::vector<std::string> cases_;
   double end_time_ = -1.0;
   std::string scenes_, output_ = "hotbed-out/paper", report_;
-  int jobs_ = 2;
+  int jobs_ = 2, threads_ = 0;
   bool force_ = false, report_only_ = false;
   Format format_ = Format::text;
 };

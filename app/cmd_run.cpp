@@ -18,6 +18,7 @@
 #include "app/run_report.h"
 #include "default_scene.h"
 #include "lib/core/error.h"
+#include "lib/dem/threads.h"
 #include "lib/core/registry.h"
 #include "lib/core/scene.h"
 #include "lib/sim/check.h"
@@ -64,9 +65,11 @@ class RunCommand : public Command {
                                  "scene stored there, or SCENE if it is the same); output goes to DIR");
     resume_opt_->excludes(sub.get_option("--explain"))->excludes(sub.get_option("--dry-run"))
         ->excludes(sub.get_option("--no-files"))->excludes(output_opt_);
+    sub.add_option("--threads", threads_, "threads of the DEM loops (default: HOTBED_THREADS, else the cores there are)")->check(CLI::Range(1, dem::max_threads()));
     add_format_option(sub, format_);
   }
   int run(CLI::App&) override {
+    dem::apply_thread_count(threads_);
     if (resume_opt_->count()) return resume();
     Scene scene = file_.empty() ? Scene::from_string(kDefaultScene, "default scene (scenes/default.toml)", sets_)
                                 : Scene::from_file(file_, sets_);
@@ -178,6 +181,7 @@ class RunCommand : public Command {
   std::vector<std::string> sets_;
   bool explain_ = false, dry_run_ = false, no_files_ = false;
   double end_time_ = -1.0;
+  int threads_ = 0;  // 0: HOTBED_THREADS, else the cores there are
   CLI::Option* output_opt_ = nullptr;
   CLI::Option* resume_opt_ = nullptr;
   Format format_ = Format::text;

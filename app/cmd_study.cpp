@@ -16,6 +16,7 @@
 
 #include "app/command.h"
 #include "lib/core/error.h"
+#include "lib/dem/threads.h"
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
 #include "lib/io/atomic_file.h"
@@ -44,6 +45,7 @@ class StudyCommand : public Command {
                    "final_gas.pressure_drop_Pa); with --verify an error norm of the case");
     exact_opt_ = sub.add_option("--exact", opt_.exact, "exact value of the metric (in its unit); default: the finest run");
     sub.add_option("--jobs", opt_.jobs, "runs side by side (default 2)")->check(CLI::Range(1, 64));
+    sub.add_option("--threads", threads_, "threads of each run (default: HOTBED_THREADS, else the cores / --jobs)")->check(CLI::Range(1, dem::max_threads()));
     sub.add_option("--cost", cost_, "what the Pareto front and the figure count as cost: wall (default) or cpu "
                                     "(user + system time of each run: fairer on a loaded machine; scene studies only)")
         ->check(CLI::IsMember({"wall", "cpu"}));
@@ -55,6 +57,7 @@ class StudyCommand : public Command {
   }
 
   int run(CLI::App& sub) override {
+    dem::share_threads_with_children(threads_, opt_.jobs, std::cerr);
     std::ostream& log = format_ == Format::json ? std::cerr : std::cout;
     WallTimer wall;
     study::StudyTable table;
@@ -113,7 +116,7 @@ class StudyCommand : public Command {
   study::SceneStudyOptions opt_;
   std::string metric_, cost_ = "wall";
   std::vector<std::string> verify_;
-  int levels_ = 0;
+  int levels_ = 0, threads_ = 0;
   bool quick_ = false;
   CLI::Option* exact_opt_ = nullptr;
   Format format_ = Format::text;

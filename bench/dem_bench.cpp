@@ -1,5 +1,8 @@
 #include "bench/dem_bench.h"
 
+#include <sys/resource.h>
+
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <sstream>
@@ -7,17 +10,25 @@
 #include "lib/core/timer.h"
 #include "lib/dem/arrangement.h"
 #include "lib/dem/system.h"
+#include "lib/dem/threads.h"
 
 namespace hotbed::bench {
 
 Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     using namespace hotbed::dem;
     WallTimer setup_timer;
+    const int threads = apply_thread_count(o.threads);
+    // Another particle count: the same 1 mm lattice, 10 sites deep, as many sites wide as keep
+    // the 46.5 layers of the paper's bed (80 sites wide for 37,225 particles).
+    const double width = o.particles == kPaperBedParticles
+                             ? 0.08
+                             : 1.0e-3 * std::max(2.0, std::ceil(80.0 * static_cast<double>(o.particles) /
+                                                                 static_cast<double>(kPaperBedParticles)));
     LatticeSpec L;
-    L.region = Region{{0.0, 0.0, 0.0}, {0.08, 0.01, 0.2}};
+    L.region = Region{{0.0, 0.0, 0.0}, {width, 0.01, 0.2}};
     L.spacing = 1.0e-3;
     L.diameter = 0.995e-3;
-    L.count = 37225;
+    L.count = o.particles;
     L.jitter = o.jitter;
     L.seed = 15485863;
     const Arrangement A = make_lattice(L);
@@ -33,7 +44,7 @@ Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     p.gravity = {0.0, 0.0, -9.81};
     p.class_materials = {Material{5.0e5, 0.45, 0.6, 0.3}};
     p.wall_material = Material{5.0e5, 0.45, 0.6, 0.3};
-    p.walls = box_walls({0.0, 0.0, 0.0}, {0.08, 0.01, 0.2});
+    p.walls = box_walls({0.0, 0.0, 0.0}, {width, 0.01, 0.2});
     DemSystem sys(std::move(ps), p);
     const double setup_s = setup_timer.seconds();
     const double n = static_cast<double>(sys.particles().size());
@@ -42,7 +53,7 @@ Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     std::ostringstream text;
     text << "hotbed bench dem: " << sys.particles().size() << " particles, " << o.steps << " steps of "
          << p.dt << " s, " << contact_model_name(p.model) << ", jitter " << o.jitter << " m, skin " << o.skin
-         << " m\n";
+         << " m, box " << width << " x 0.01 x 0.2 m, " << threads << (threads == 1 ? " thread\n" : " threads\n");
     text << "  segment   steps      t [s]   wall [s]   particle-steps/s   CPU [s]  particle-steps/CPU-s   coordination   bed height [m]\n";
     double timed = 0.0, cpu = 0.0;
     long done = 0;
@@ -76,6 +87,17 @@ Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     Json out = Json::object();
     out["benchmark"] = "dem";
     out["particles"] = static_cast<long>(n);
+    out["threads"] = threads;
+    Json box = Json::array();
+    for (double e : {width, 0.01, 0.2}) box.push_back(e);
+    out["box_m"] = box;
+    struct rusage ru {};
+    getrusage(RUSAGE_SELF, &ru);
+    const double rss = 1024.0 * static_cast<double>(ru.ru_maxrss);  // Linux: kilobytes
+    out["peak_rss_bytes"] = rss;
+    out["peak_rss_bytes_per_particle"] = rss / n;
+    out["cpu_s_per_particle_step"] = cpu / (n * static_cast<double>(o.steps));
+    out["wall_s_per_particle_step"] = timed / (n * static_cast<double>(o.steps));
     out["steps"] = o.steps;
     out["dt_s"] = p.dt;
     out["model"] = contact_model_name(p.model);

@@ -18,6 +18,9 @@
 
 namespace hotbed::bench {
 
+/// The paper's H0/W = 0.5 bed (the LIGGGHTS deck bench/liggghts/in.settle).
+inline constexpr long kPaperBedParticles = 37225;
+
 struct DemBenchOptions {
   long steps = 20000;       ///< time steps (the LIGGGHTS deck runs 20000 of 1e-5 s)
   long segment = 1000;      ///< steps per reported segment
@@ -25,6 +28,10 @@ struct DemBenchOptions {
   double skin = 2.0e-4;     ///< Verlet skin [m]
   int sort_interval = 1000; ///< spatial sort interval [steps], 0 = never
   std::string model = "hertz_mindlin";
+  /// Particles: 37,225 is the paper's bed (the deck); another count widens the box in x at the
+  /// same lattice, depth (10 sites) and fill height, so the bed is the same bed, longer.
+  long particles = kPaperBedParticles;
+  int threads = 0;          ///< DEM threads (0: HOTBED_THREADS, else the cores there are)
 };
 
 /// LIGGGHTS 3.8 serial on the jittered bed on this machine (bench/liggghts/README.md).

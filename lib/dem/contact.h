@@ -112,6 +112,10 @@ struct LinearLaw {
 
 /// The contact kernel: force (normal + tangential) on i and the tangential part alone, given the
 /// geometry and relative velocities; updates the tangential history xi. Returns F_n (signed).
+/// Written without branches (the sliding test selects, it does not jump) so that a loop over
+/// contacts compiles to SIMD code; the selected values are bit for bit those of the two branches
+/// of the law above (the ratio of the sliding case is computed for every contact and discarded
+/// where the contact sticks).
 template <class Law>
 inline double contact_force(const Law& law, const PairMaterial& p, double R_eff, double m_eff,
                             double delta, const Vec3& en, double vn, const Vec3& vtr, double dt,
@@ -120,20 +124,19 @@ inline double contact_force(const Law& law, const PairMaterial& p, double R_eff,
   const double Fn = c.kn * delta - c.gn * vn;
   xi += dt * vtr;
   xi -= dot(xi, en) * en;
-  Ft = -c.kt * xi;
+  const Vec3 Fs = -c.kt * xi;  // spring force
   const double xi2 = norm2(xi);
   const double Ft_friction = p.friction * std::fabs(Fn);
-  if (c.kt * c.kt * xi2 > Ft_friction * Ft_friction) {  // |F_t| = k_t |xi| > mu |F_n|: sliding
-    if (xi2 != 0.0) {
-      const double ratio = Ft_friction / (c.kt * std::sqrt(xi2));
-      Ft *= ratio;
-      xi *= ratio;  // = -F_t / k_t
-    } else {
-      Ft = Vec3{};
-    }
-  } else {
-    Ft -= c.gt * vtr;
-  }
+  // |F_t| = k_t |xi| > mu |F_n|: sliding (then xi2 > 0: the xi2 = 0 guard keeps F_t = 0 finite)
+  const bool slide = c.kt * c.kt * xi2 > Ft_friction * Ft_friction;
+  const bool scale = slide && xi2 != 0.0;
+  const double ratio = Ft_friction / (c.kt * std::sqrt(xi2));
+  Ft.x = scale ? Fs.x * ratio : (slide ? 0.0 : Fs.x - c.gt * vtr.x);
+  Ft.y = scale ? Fs.y * ratio : (slide ? 0.0 : Fs.y - c.gt * vtr.y);
+  Ft.z = scale ? Fs.z * ratio : (slide ? 0.0 : Fs.z - c.gt * vtr.z);
+  xi.x = scale ? xi.x * ratio : xi.x;  // = -F_t / k_t
+  xi.y = scale ? xi.y * ratio : xi.y;
+  xi.z = scale ? xi.z * ratio : xi.z;
   F = Fn * en + Ft;
   return Fn;
 }

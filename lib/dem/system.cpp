@@ -18,9 +18,38 @@
 #include "lib/core/error.h"
 #include "lib/dem/contact.h"
 #include "lib/dem/system.h"
+#include "lib/dem/threads.h"
 #include "lib/io/binary.h"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace hotbed::dem {
+
+namespace {
+#if defined(_OPENMP)
+int omp_thread() { return omp_get_thread_num(); }
+#else
+int omp_thread() { return 0; }
+#endif
+
+/// Runs body(i0, i1) over [0, n): in one call with one thread, else on nt threads, each taking one
+/// contiguous range (thread t the t-th). The loop stays a plain loop inside body, so it is
+/// optimised (and vectorised) as the serial code is; OpenMP only splits the range.
+template <class Body>
+void for_ranges(std::size_t n, int nt, Body&& body) {
+  if (nt <= 1) {
+    body(std::size_t{0}, n, 0);
+    return;
+  }
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_thread()), T = static_cast<std::size_t>(nt);
+    body(n * t / T, n * (t + 1) / T, static_cast<int>(t));
+  }
+}
+}  // namespace
 
 const char* contact_model_name(ContactModel m) {
   switch (m) {
@@ -111,6 +140,14 @@ Json Diagnostics::to_json() const {
 
 // ------------------------------------------------------------------------------------------------
 
+struct ContactBatch;  // scratch of the contact kernel (below)
+
+/// A contact beyond the overlap threshold, kept for the serial search of the worst (rare).
+struct OverRecord {
+  std::uint32_t i, j;
+  double delta, rmin;
+};
+
 class DemEngine {
  public:
   DemEngine(ParticleSet p, DemParameters par);
@@ -147,15 +184,31 @@ class DemEngine {
 
   // scratch of the cell grid
   std::vector<std::uint32_t> cell_of, cell_start, cell_items;
+  // Derived from the list (index_lists(): after each build and on restore): the row i of every
+  // slot, and per particle j the slots (i, j) by ascending i (the transposed list the threaded
+  // force sum reads, so that every particle sums its forces in the serial order).
+  std::vector<std::uint32_t> nb_row, tr_start, tr_k;
+  // Centre and radius packed, refreshed at every force evaluation: one 32-byte load per neighbour.
+  struct alignas(32) PackedXR {
+    double x, y, z, r;
+  };
+  std::vector<PackedXR> xr;
+  // Per-slot results of the last evaluation (threaded sums only): force on i, and the torque
+  // parts c_i (en x F_t), c_j (en x F_t).
+  std::vector<Vec3> slot_f, slot_ti, slot_tj;
+  std::vector<std::shared_ptr<ContactBatch>> batches;  // scratch of each thread (a copy may share it)
 
   void refresh_derived();
   void compute_limits();
   void build_lists();
+  void index_lists();
   void compute_forces();
   /// Record `over` contacts beyond the overlap threshold found in one force evaluation, the worst
   /// at overlap/radius `worst` between particle i and particle j (wall < 0) or wall `wall`.
   void note_overlaps(long over, double worst, std::uint32_t i, std::uint32_t j, int wall);
   template <class Law, bool kSingleClass> void pair_forces(const Law& law);
+  template <class Law, bool kSingleClass>
+  std::size_t pair_block(const Law& law, struct ContactBatch& b, std::size_t k0, std::size_t k1, std::vector<OverRecord>& overs);
   template <class Law> void wall_forces(const Law& law);
   template <class Law> void energies(const Law& law, Diagnostics& d) const;
   void step();
@@ -400,80 +453,278 @@ void DemEngine::build_lists() {
   x_build = ps.position;
   max_disp2 = 0.0;
   lists_valid = have_history = true;
+  index_lists();
+}
+
+void DemEngine::index_lists() {
+  const std::size_t n = ps.size();
+  const std::size_t nslot = nb_j.size();
+  nb_row.resize(nslot);
+  tr_start.assign(n + 1, 0);
+  tr_k.resize(nslot);
+  if (nb_start.size() != n + 1) return;  // no list yet
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = nb_start[i]; k < nb_start[i + 1]; ++k) {
+      nb_row[k] = static_cast<std::uint32_t>(i);
+      ++tr_start[nb_j[k] + 1];
+    }
+  for (std::size_t i = 0; i < n; ++i) tr_start[i + 1] += tr_start[i];
+  std::vector<std::uint32_t> fill(tr_start.begin(), tr_start.end() - 1);
+  for (std::size_t k = 0; k < nslot; ++k) tr_k[fill[nb_j[k]]++] = static_cast<std::uint32_t>(k);  // ascending i
 }
 
 // ---- forces ------------------------------------------------------------------------------------
 
+// The pair forces run over the list in blocks of kBlock slots, in four passes per block:
+//   1. the contact test for every slot (packed centres and radii, no square root, no division);
+//   2. compaction: the slots in contact, in order, and the history of contacts that ended cleared;
+//   3. the inputs of those contacts copied into a structure of arrays (ContactBatch), the kernel
+//      over it (one loop the compiler turns into SIMD code), and the history copied back;
+//   4. the results summed: serially straight into the particles (f_i += F, f_j -= F, as a row
+//      loop would), or, with threads, stored per slot and summed per particle afterwards over its
+//      row and its transposed slots in the same order, so that every thread count gives the
+//      same bits.
+namespace {
+constexpr std::size_t kBlock = 256;
+constexpr std::size_t kParallelMin = 2048;  // fewer particles: one thread (no fork overhead)
+}  // namespace
+
+struct ContactBatch {
+  alignas(64) double dx[kBlock], dy[kBlock], dz[kBlock], r2[kBlock];
+  alignas(64) double Ri[kBlock], Rj[kBlock], mi[kBlock], mj[kBlock];
+  alignas(64) double vx[kBlock], vy[kBlock], vz[kBlock];
+  alignas(64) double wix[kBlock], wiy[kBlock], wiz[kBlock], wjx[kBlock], wjy[kBlock], wjz[kBlock];
+  alignas(64) double sx[kBlock], sy[kBlock], sz[kBlock];
+  alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];
+  alignas(64) double tix[kBlock], tiy[kBlock], tiz[kBlock];  // c_i (en x F_t), c_i = R_i - delta/2
+  alignas(64) double tjx[kBlock], tjy[kBlock], tjz[kBlock];  // c_j (en x F_t)
+  alignas(64) double delta[kBlock];
+  alignas(64) std::int32_t pmi[kBlock];
+  alignas(64) std::uint32_t slot[kBlock];
+  alignas(64) std::uint8_t in[kBlock];
+};
+
 template <class Law, bool kSingleClass>
-void DemEngine::pair_forces(const Law& law) {
-  const std::size_t n = ps.size();
+std::size_t DemEngine::pair_block(const Law& law, ContactBatch& b, std::size_t k0, std::size_t k1, std::vector<OverRecord>& overs) {
+  const PackedXR* __restrict P = xr.data();
+  const double* __restrict P4 = &xr.data()->x;  // x, y, z, R of particle i at 4 i .. 4 i + 3
+  const std::uint32_t* __restrict row = nb_row.data();
+  const std::uint32_t* __restrict nbj = nb_j.data();
+  const std::size_t len = k1 - k0;
+  // 1. contact test
+  for (std::size_t q = 0; q < len; ++q) {
+    const std::size_t ia = 4 * std::size_t{row[k0 + q]}, ic = 4 * std::size_t{nbj[k0 + q]};
+    const double dx = P4[ia] - P4[ic], dy = P4[ia + 1] - P4[ic + 1], dz = P4[ia + 2] - P4[ic + 2];
+    const double r2 = dx * dx + dy * dy + dz * dz, rs = P4[ia + 3] + P4[ic + 3];
+    b.in[q] = r2 < rs * rs;
+  }
+  // 2. compaction; a contact that ended loses its history
+  Vec3* __restrict shear = nb_shear.data();
+  std::uint8_t* __restrict touch = nb_touch.data();
+  std::size_t nc = 0;
+  for (std::size_t q = 0; q < len; ++q) {
+    const std::size_t k = k0 + q;
+    const std::uint8_t in = b.in[q];
+    if (touch[k] && !in) shear[k] = Vec3{};
+    touch[k] = in;
+    b.slot[nc] = static_cast<std::uint32_t>(k);
+    nc += in;
+  }
+  if (nc == 0) return 0;
+  // 3. gather, kernel, history back
   const Vec3* __restrict x = ps.position.data();
   const Vec3* __restrict v = ps.velocity.data();
   const Vec3* __restrict w = ps.angular_velocity.data();
-  Vec3* __restrict f = ps.force.data();
-  Vec3* __restrict t = ps.torque.data();
-  const double* __restrict R = radius.data();
   const double* __restrict m = ps.mass.data();
   const std::int32_t* __restrict cls = ps.class_index.data();
-  const std::uint32_t* __restrict start = nb_start.data();
-  const std::uint32_t* __restrict nbj = nb_j.data();
-  Vec3* __restrict shear = nb_shear.data();
-  std::uint8_t* __restrict touch = nb_touch.data();
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t k = b.slot[c], i = row[k], j = nbj[k];
+    const Vec3 d = x[i] - x[j];
+    b.dx[c] = d.x;
+    b.dy[c] = d.y;
+    b.dz[c] = d.z;
+    b.r2[c] = norm2(d);
+    b.Ri[c] = P[i].r;
+    b.Rj[c] = P[j].r;
+    b.mi[c] = m[i];
+    b.mj[c] = m[j];
+    const Vec3 vr = v[i] - v[j];
+    b.vx[c] = vr.x;
+    b.vy[c] = vr.y;
+    b.vz[c] = vr.z;
+    b.wix[c] = w[i].x;
+    b.wiy[c] = w[i].y;
+    b.wiz[c] = w[i].z;
+    b.wjx[c] = w[j].x;
+    b.wjy[c] = w[j].y;
+    b.wjz[c] = w[j].z;
+    b.sx[c] = shear[k].x;
+    b.sy[c] = shear[k].y;
+    b.sz[c] = shear[k].z;
+    if constexpr (!kSingleClass) b.pmi[c] = cls[i] * nclass + cls[j];
+  }
   const PairMaterial* __restrict pm = pair_pp.data();
-  const int nc = nclass;
   const double dt = par.dt, thr = par.overlap_warning_fraction;
-  long contacts = 0, over = 0;
-  double worst = 0.0;
-  std::uint32_t wi_a = 0, wi_b = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double Ri = R[i], mi = m[i];
-    const int ci_class = kSingleClass ? 0 : cls[i] * nc;
+  long over = 0;
+#pragma omp simd reduction(+ : over)
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double Ri = b.Ri[c], Rj = b.Rj[c], rs = Ri + Rj;
+    const double r = std::sqrt(b.r2[c]), rinv = 1.0 / r, delta = rs - r;
+    const double rmin = Ri < Rj ? Ri : Rj;
+    over += delta > thr * rmin ? 1 : 0;
+    const Vec3 en{rinv * b.dx[c], rinv * b.dy[c], rinv * b.dz[c]};
+    const Vec3 vr{b.vx[c], b.vy[c], b.vz[c]};
+    const double vn = dot(vr, en);
+    const double cri = Ri - 0.5 * delta, crj = Rj - 0.5 * delta;
+    const Vec3 wi{b.wix[c], b.wiy[c], b.wiz[c]}, wj{b.wjx[c], b.wjy[c], b.wjz[c]};
+    const Vec3 vtr = vr - vn * en - cross(cri * wi + crj * wj, en);
+    const double mi = b.mi[c], mj = b.mj[c], msum = mi + mj;
+    const double inv = 1.0 / (rs * msum);  // one division for R* = Ri Rj / rs and m* = mi mj / msum
+    Vec3 xi{b.sx[c], b.sy[c], b.sz[c]}, F, Ft;
+    contact_force(law, pm[kSingleClass ? 0 : b.pmi[c]], Ri * Rj * msum * inv, mi * mj * rs * inv, delta, en, vn,
+                  vtr, dt, xi, F, Ft);
+    const Vec3 tor = cross(en, Ft);
+    b.sx[c] = xi.x;
+    b.sy[c] = xi.y;
+    b.sz[c] = xi.z;
+    b.fx[c] = F.x;
+    b.fy[c] = F.y;
+    b.fz[c] = F.z;
+    b.tix[c] = cri * tor.x;  // stored products: both sums below add exactly these
+    b.tiy[c] = cri * tor.y;
+    b.tiz[c] = cri * tor.z;
+    b.tjx[c] = crj * tor.x;
+    b.tjy[c] = crj * tor.y;
+    b.tjz[c] = crj * tor.z;
+    b.delta[c] = delta;
+  }
+  for (std::size_t c = 0; c < nc; ++c) shear[b.slot[c]] = Vec3{b.sx[c], b.sy[c], b.sz[c]};
+  if (over > 0) [[unlikely]] {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double rmin = b.Ri[c] < b.Rj[c] ? b.Ri[c] : b.Rj[c];
+      if (b.delta[c] > thr * rmin) overs.push_back({row[b.slot[c]], nbj[b.slot[c]], b.delta[c], rmin});
+    }
+  }
+  return nc;
+}
+
+template <class Law, bool kSingleClass>
+void DemEngine::pair_forces(const Law& law) {
+  const std::size_t n = ps.size();
+  const std::size_t nslot = nb_j.size();
+  xr.resize(n);
+  const int nt = n >= kParallelMin ? thread_count() : 1;
+  const std::size_t nblock = (nslot + kBlock - 1) / kBlock;
+  long contacts_t[64] = {};
+  std::vector<std::vector<OverRecord>> overs_t(static_cast<std::size_t>(nt));
+  if (batches.size() < static_cast<std::size_t>(nt)) batches.resize(static_cast<std::size_t>(nt));
+  for (auto& p : batches)
+    if (!p) p = std::make_shared<ContactBatch>();
+  if (nt > 1) {
+    slot_f.resize(nslot);
+    slot_ti.resize(nslot);
+    slot_tj.resize(nslot);
+  }
+  const Vec3* __restrict x = ps.position.data();
+  PackedXR* __restrict P = xr.data();
+  const double* __restrict R = radius.data();
+  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
+    for (std::size_t i = i0; i < i1; ++i) P[i] = PackedXR{x[i].x, x[i].y, x[i].z, R[i]};
+  });
+  // Each thread takes one contiguous run of blocks, so the threads' records joined in thread
+  // order are in list order.
+  for_ranges(nblock, nt, [&](std::size_t q0, std::size_t q1, int th) {
+    ContactBatch& bt = *batches[static_cast<std::size_t>(th)];
+    std::vector<OverRecord>& mine = overs_t[static_cast<std::size_t>(th)];
+    long ncontact = 0;
+    const std::uint32_t* __restrict row = nb_row.data();
+    const std::uint32_t* __restrict nbj = nb_j.data();
+    Vec3* __restrict f = ps.force.data();
+    Vec3* __restrict t = ps.torque.data();
+    std::uint32_t cur = 0;  // serial sums: the row being summed and its sum so far
     Vec3 fi{}, ti{};
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      const std::uint32_t j = nbj[k];
-      const Vec3 d = xi - x[j];
-      const double r2 = norm2(d), Rj = R[j], rs = Ri + Rj;
-      if (r2 >= rs * rs) {  // not touching: the history of a contact that ended is cleared
-        if (touch[k]) {
-          shear[k] = Vec3{};
-          touch[k] = 0;
+    for (std::size_t q = q0; q < q1; ++q) {
+      const std::size_t k0 = q * kBlock, k1 = std::min(nslot, k0 + kBlock);
+      const std::size_t nc = pair_block<Law, kSingleClass>(law, bt, k0, k1, mine);
+      ncontact += static_cast<long>(nc);
+      if (nt > 1) {  // per slot; summed per particle below
+        for (std::size_t c = 0; c < nc; ++c) {
+          const std::uint32_t k = bt.slot[c];
+          slot_f[k] = Vec3{bt.fx[c], bt.fy[c], bt.fz[c]};
+          slot_ti[k] = Vec3{bt.tix[c], bt.tiy[c], bt.tiz[c]};
+          slot_tj[k] = Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]};
         }
         continue;
       }
-      ++contacts;
-      touch[k] = 1;
-      const double r = std::sqrt(r2), rinv = 1.0 / r, delta = rs - r;
-      const double rmin = Ri < Rj ? Ri : Rj;
-      if (delta > thr * rmin) [[unlikely]] {
-        ++over;
-        if (delta > worst * rmin) {
-          worst = delta / rmin;
-          wi_a = static_cast<std::uint32_t>(i);
-          wi_b = j;
+      // Row by row as the loop over i would: the row's own sum is added to f_i when the row ends.
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t k = bt.slot[c], i = row[k], j = nbj[k];
+        if (i != cur) {
+          f[cur] += fi;
+          t[cur] += ti;
+          fi = ti = Vec3{};
+          cur = i;
         }
+        const Vec3 F{bt.fx[c], bt.fy[c], bt.fz[c]};
+        fi += F;
+        f[j] -= F;
+        ti -= Vec3{bt.tix[c], bt.tiy[c], bt.tiz[c]};
+        t[j] -= Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]};
       }
-      const Vec3 en = rinv * d;
-      const Vec3 vr = vi - v[j];
-      const double vn = dot(vr, en);
-      const double cri = Ri - 0.5 * delta, crj = Rj - 0.5 * delta;
-      const Vec3 vtr = vr - vn * en - cross(cri * wi + crj * w[j], en);
-      const double mj = m[j], msum = mi + mj;
-      const double inv = 1.0 / (rs * msum);  // one division for R* = Ri Rj / rs and m* = mi mj / msum
-      Vec3 F, Ft;
-      contact_force(law, pm[kSingleClass ? 0 : ci_class + cls[j]], Ri * Rj * msum * inv, mi * mj * rs * inv, delta, en,
-                    vn, vtr, dt, shear[k], F, Ft);
-      fi += F;
-      f[j] -= F;
-      const Vec3 tor = cross(en, Ft);
-      ti -= cri * tor;
-      t[j] -= crj * tor;
     }
-    f[i] += fi;
-    t[i] += ti;
+    if (nt == 1 && n > 0) {
+      f[cur] += fi;
+      t[cur] += ti;
+    }
+    contacts_t[th] = ncontact;
+  });
+  if (nt > 1) {
+    const std::uint32_t* __restrict start = nb_start.data();
+    const std::uint32_t* __restrict ts = tr_start.data();
+    const std::uint32_t* __restrict tk = tr_k.data();
+    const std::uint8_t* __restrict touch = nb_touch.data();
+    const Vec3* __restrict sf = slot_f.data();
+    const Vec3* __restrict sti = slot_ti.data();
+    const Vec3* __restrict stj = slot_tj.data();
+    Vec3* __restrict f = ps.force.data();
+    Vec3* __restrict t = ps.torque.data();
+    for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        Vec3 fs{}, tsum{};  // f_i before the row of i: minus the forces of rows i' < i, in order
+        for (std::uint32_t q = ts[i]; q < ts[i + 1]; ++q) {
+          const std::uint32_t k = tk[q];
+          if (!touch[k]) continue;
+          fs -= sf[k];
+          tsum -= stj[k];
+        }
+        Vec3 fi{}, ti{};
+        for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+          if (!touch[k]) continue;
+          fi += sf[k];
+          ti -= sti[k];
+        }
+        f[i] = fs + fi;
+        t[i] = tsum + ti;
+      }
+    });
+  }
+  long contacts = 0;
+  std::vector<OverRecord> overs;
+  for (int th = 0; th < nt; ++th) {
+    contacts += contacts_t[th];
+    overs.insert(overs.end(), overs_t[static_cast<std::size_t>(th)].begin(), overs_t[static_cast<std::size_t>(th)].end());
   }
   contacts_pp = contacts;
-  note_overlaps(over, worst, wi_a, wi_b, -1);
+  // The worst overlap, searched in list order as one loop would (the threshold is rarely passed).
+  double worst = 0.0;
+  std::uint32_t wi_a = 0, wi_b = 0;
+  for (const OverRecord& o : overs)
+    if (o.delta > worst * o.rmin) {
+      worst = o.delta / o.rmin;
+      wi_a = o.i;
+      wi_b = o.j;
+    }
+  note_overlaps(static_cast<long>(overs.size()), worst, wi_a, wi_b, -1);
 }
 
 void DemEngine::note_overlaps(long over, double worst, std::uint32_t i, std::uint32_t j, int wall) {
@@ -498,38 +749,61 @@ template <class Law>
 void DemEngine::wall_forces(const Law& law) {
   const std::size_t n = ps.size();
   const double dt = par.dt, thr = par.overlap_warning_fraction;
+  const int nt = n >= kParallelMin ? thread_count() : 1;
   long contacts = 0;
   for (std::size_t wl = 0; wl < par.walls.size(); ++wl) {
     long over = 0;
-    double worst = 0.0;
-    std::uint32_t worst_i = 0;
     const Plane& P = par.walls[wl];
     Vec3* shear = wall_shear.data() + wl * n;
-    for (std::uint32_t q = wall_start[wl]; q < wall_start[wl + 1]; ++q) {
-      const std::uint32_t i = wall_i[q];
-      const double R = radius[i];
-      const double delta = R - dot(ps.position[i] - P.point, P.normal);
-      if (delta <= 0.0) {
-        shear[i] = Vec3{};
-        continue;
+    const std::uint32_t q0 = wall_start[wl], q1 = wall_start[wl + 1];
+    // a particle is a candidate of a wall once: the threads touch distinct particles
+    long contacts_t[64] = {}, over_t[64] = {};
+    for_ranges(q1 - q0, q1 - q0 >= kParallelMin / 4 ? nt : 1, [&](std::size_t a, std::size_t b, int th) {
+      const Vec3* __restrict x = ps.position.data();
+      const Vec3* __restrict v = ps.velocity.data();
+      const Vec3* __restrict w = ps.angular_velocity.data();
+      Vec3* __restrict f = ps.force.data();
+      Vec3* __restrict t = ps.torque.data();
+      const Vec3 en = P.normal, p0 = P.point;
+      long c = 0, o = 0;
+      for (std::size_t q = q0 + a; q < q0 + b; ++q) {
+        const std::uint32_t i = wall_i[q];
+        const double R = radius[i];
+        const double delta = R - dot(x[i] - p0, en);
+        if (delta <= 0.0) {
+          shear[i] = Vec3{};
+          continue;
+        }
+        ++c;
+        if (delta > thr * R) ++o;
+        const Vec3 vr = v[i];
+        const double vn = dot(vr, en);
+        const double cr = R - 0.5 * delta;
+        const Vec3 vtr = vr - vn * en - cross(cr * w[i], en);
+        Vec3 F, Ft;
+        contact_force(law, pair_pw[ps.class_index[i]], R, ps.mass[i], delta, en, vn, vtr, dt, shear[i], F, Ft);
+        f[i] += F;
+        t[i] -= cr * cross(en, Ft);
       }
-      ++contacts;
-      if (delta > thr * R) [[unlikely]] {
-        ++over;
-        if (delta > worst * R) {
+      contacts_t[th] = c;
+      over_t[th] = o;
+    });
+    for (int th = 0; th < nt; ++th) {
+      contacts += contacts_t[th];
+      over += over_t[th];
+    }
+    double worst = 0.0;
+    std::uint32_t worst_i = 0;
+    if (over > 0) [[unlikely]] {  // the worst, in candidate order (positions are unchanged)
+      for (std::uint32_t q = q0; q < q1; ++q) {
+        const std::uint32_t i = wall_i[q];
+        const double R = radius[i];
+        const double delta = R - dot(ps.position[i] - P.point, P.normal);
+        if (delta > thr * R && delta > worst * R) {
           worst = delta / R;
           worst_i = i;
         }
       }
-      const Vec3& en = P.normal;
-      const Vec3 vr = ps.velocity[i];
-      const double vn = dot(vr, en);
-      const double cr = R - 0.5 * delta;
-      const Vec3 vtr = vr - vn * en - cross(cr * ps.angular_velocity[i], en);
-      Vec3 F, Ft;
-      contact_force(law, pair_pw[ps.class_index[i]], R, ps.mass[i], delta, en, vn, vtr, dt, shear[i], F, Ft);
-      ps.force[i] += F;
-      ps.torque[i] -= cr * cross(en, Ft);
     }
     note_overlaps(over, worst, worst_i, 0, static_cast<int>(wl));
   }
@@ -596,16 +870,23 @@ void DemEngine::kick_drift() {
   const Vec3* __restrict xb = x_build.data();
   const bool track = par.contacts && !x_build.empty();
   const std::uint32_t* __restrict flags = ps.flags.data();
-  double md2 = max_disp2;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (flags[i] & kFrozen) continue;
-    if constexpr (kExternal) v[i] += hdt * (inv_mass[i] * (f[i] + fe[i]) + g);
-    else v[i] += hdt * (inv_mass[i] * f[i] + g);
-    if constexpr (kRotation) w[i] += (hdt * inv_inertia[i]) * t[i];
-    x[i] += dt * v[i];
-    if (track) md2 = std::max(md2, norm2(x[i] - xb[i]));
-  }
-  max_disp2 = md2;
+  const double* __restrict im = inv_mass.data();
+  const double* __restrict iI = inv_inertia.data();
+  const int nt = n >= kParallelMin ? thread_count() : 1;
+  double md2_t[64];  // per thread; max is exact, so the order of joining does not matter
+  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int th) {
+    double md2 = 0.0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (flags[i] & kFrozen) continue;
+      if constexpr (kExternal) v[i] += hdt * (im[i] * (f[i] + fe[i]) + g);
+      else v[i] += hdt * (im[i] * f[i] + g);
+      if constexpr (kRotation) w[i] += (hdt * iI[i]) * t[i];
+      x[i] += dt * v[i];
+      if (track) md2 = std::max(md2, norm2(x[i] - xb[i]));
+    }
+    md2_t[th] = md2;
+  });
+  for (int th = 0; th < nt; ++th) max_disp2 = std::max(max_disp2, md2_t[th]);
 }
 
 template <bool kExternal, bool kRotation>
@@ -621,12 +902,15 @@ void DemEngine::finish_kick() {
   const std::uint32_t* __restrict flags = ps.flags.data();
   const double* __restrict im = inv_mass.data();
   const double* __restrict iI = inv_inertia.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (flags[i] & kFrozen) continue;
-    if constexpr (kExternal) v[i] += hdt * (im[i] * (f[i] + fe[i]) + g);
-    else v[i] += hdt * (im[i] * f[i] + g);
-    if constexpr (kRotation) w[i] += (hdt * iI[i]) * t[i];
-  }
+  const int nt = n >= kParallelMin ? thread_count() : 1;
+  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (flags[i] & kFrozen) continue;
+      if constexpr (kExternal) v[i] += hdt * (im[i] * (f[i] + fe[i]) + g);
+      else v[i] += hdt * (im[i] * f[i] + g);
+      if constexpr (kRotation) w[i] += (hdt * iI[i]) * t[i];
+    }
+  });
 }
 
 template <class Law>
@@ -881,6 +1165,7 @@ void DemSystem::restore(BinaryReader& r) {
                                             t.x_build.size() != n))
     r.fail("the neighbour lists are marked valid but are incomplete");
   if (!t.x_build.empty() && t.x_build.size() != n) r.fail("positions of the last list build for a different particle count");
+  t.index_lists();
   e = std::move(t);
 }
 
