@@ -74,13 +74,13 @@ def main():
         print("scaling.py: warning: gnuplot not found, %s written, no figure" % table, file=sys.stderr)
         return 0
     png = os.path.join(args.out, "scaling.png")
-    ref = rows[0]["cpu_ns_per_particle_step"]
+    ref = sorted(r["cpu_ns_per_particle_step"] for r in rows)[len(rows) // 2]  # the median N's
     script = """set terminal pngcairo size 900,560 noenhanced
 set output '{png}.tmp'
 set datafile separator ','
 set logscale x
 set xlabel 'particles N (the paper bed widened in x)'
-set ylabel 'CPU ns per particle-step'
+set ylabel 'ns per particle-step'
 set y2label 'peak RSS per particle [bytes]'
 set ytics nomirror
 set y2tics
@@ -90,7 +90,7 @@ set key top left
 set title 'hotbed bench dem: {steps} steps, {threads} thread(s)'
 plot '{csv}' using 1:4 skip 1 with linespoints lw 2 title 'CPU time per particle-step', \\
      '{csv}' using 1:5 skip 1 with linespoints lw 2 title 'wall time per particle-step', \\
-     {lo} title '-20% of the smallest N' dt 2 lc 'gray', {hi} title '+20%' dt 2 lc 'gray', \\
+     {lo} title '+-20% of the median CPU cost' dt 2 lc 'gray', {hi} notitle dt 2 lc 'gray', \\
      '{csv}' using 1:6 skip 1 axes x1y2 with linespoints lw 2 title 'peak RSS / N (right axis)'
 """.format(png=png, csv=table, steps=args.steps, threads=args.threads, lo=0.8 * ref, hi=1.2 * ref)
     p = subprocess.run(["gnuplot"], input=script, text=True, stderr=subprocess.PIPE)

@@ -30,6 +30,7 @@ library only).
   bench/liggghts/compare.py --rounds 5 --steps 20000 --format json
   bench/liggghts/compare.py --only serial            # LIGGGHTS serial against hotbed 1 thread only
   bench/liggghts/compare.py --jitter 0               # the perfect lattice (columns, coordination ~2)
+  bench/liggghts/compare.py --passive                # on a loaded machine: waiting threads/ranks sleep
 
 If `hotbed bench dem` is not there (not built yet), the standalone build of the same benchmark,
 hotbed_bench_dem (bench/bench_dem_main), is used when found (its threads set by OMP_NUM_THREADS),
@@ -244,7 +245,14 @@ def main():
     ap.add_argument("--format", choices=["text", "json"], default="text", help="stdout: a text table (default) or one JSON object")
     ap.add_argument("--json-out", default="compare.json", help="also write the JSON result here (default compare.json; '' = no file)")
     ap.add_argument("--keep", action="store_true", help="keep the LIGGGHTS work directory (logs, final dump)")
+    ap.add_argument("--passive", action="store_true",
+                    help="waiting threads and ranks sleep instead of spinning (OMP_WAIT_POLICY=passive for hotbed, "
+                         "OMPI_MCA_mpi_yield_when_idle=1 for mpirun): for a loaded machine, where a spinning waiter "
+                         "burns the time slice its partner needs")
     args = ap.parse_args()
+    if args.passive:
+        os.environ["OMP_WAIT_POLICY"] = "passive"
+        os.environ["OMPI_MCA_mpi_yield_when_idle"] = "1"
     if args.steps < 1:
         ap.error("--steps must be >= 1 (got %d)" % args.steps)
     if args.rounds < 1:
@@ -285,6 +293,7 @@ def main():
 
     ok = all("error" not in x for v in runs.values() for x in v)
     result = {"name": "dem_vs_liggghts", "steps": args.steps, "rounds": args.rounds, "jitter_m": args.jitter, "deck": deck,
+              "waiting": "passive (sleep)" if args.passive else "default (spin, then sleep)",
               "order_in_each_round": names, "cpus": os.cpu_count(),
               "load_average_1min": {"before": loads[0], "during": summary(loads[1:])},
               "runs": runs, "throughput": {}, "ratios": {}}
@@ -308,8 +317,8 @@ def main():
         result["work_dir"] = work
 
     ld = result["load_average_1min"]
-    lines = ["DEM throughput, %d rounds of %d steps of dt = 1e-5 s, jitter %g m, %d CPUs; load average %.1f before, %s during"
-             % (args.rounds, args.steps, args.jitter, result["cpus"], ld["before"],
+    lines = ["DEM throughput, %d rounds of %d steps of dt = 1e-5 s, jitter %g m, %d CPUs, waiting %s; load average %.1f before, %s during"
+             % (args.rounds, args.steps, args.jitter, result["cpus"], result["waiting"], ld["before"],
                 "%.1f-%.1f" % (ld["during"]["min"], ld["during"]["max"]) if ld["during"] else "?")]
     lines.append("  %-18s %28s %28s" % ("run", "particle-steps/s (wall)", "per CPU second"))
     fmt = lambda s: "%.4g [%.4g, %.4g]" % (s["median"], s["min"], s["max"]) if s else "-"
