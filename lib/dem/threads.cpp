@@ -34,13 +34,9 @@ int max_threads() {
 #endif
 }
 
-int thread_count() {
-#if defined(_OPENMP)
-  return g_threads > 0 ? g_threads : omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
+// Until a command sets the count (apply_thread_count: --threads, HOTBED_THREADS, else the cores),
+// one thread: library users and tests that run side by side (ctest -j) do not oversubscribe.
+int thread_count() { return g_threads > 0 ? g_threads : 1; }
 
 void set_thread_count(int n) {
   if (n < 1 || n > max_threads())

@@ -13,7 +13,8 @@
 
 namespace hotbed::dem {
 
-/// Threads the parallel loops use now (>= 1).
+/// Threads the parallel loops use now (>= 1): 1 until set_thread_count (a command calls
+/// apply_thread_count at its start, so a command's default is the cores there are).
 int thread_count();
 /// Use n threads (1 <= n <= max_threads(); throws InputError otherwise).
 void set_thread_count(int n);
