@@ -507,7 +507,7 @@ struct ContactBatch {
 template <class Law, bool kSingleClass>
 std::size_t DemEngine::pair_block(const Law& law, ContactBatch& b, std::size_t k0, std::size_t k1, std::vector<OverRecord>& overs) {
   const PackedXR* __restrict P = xr.data();
-  const double* __restrict P4 = &xr.data()->x;  // x, y, z, R of particle i at 4 i .. 4 i + 3
+  const double* __restrict P4 = reinterpret_cast<const double*>(xr.data());  // x, y, z, R of particle i at 4 i .. 4 i + 3
   const std::uint32_t* __restrict row = nb_row.data();
   const std::uint32_t* __restrict nbj = nb_j.data();
   const std::size_t len = k1 - k0;
