@@ -12,6 +12,10 @@ build="${1:-$here/build}"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j"$(nproc)"
 cd "$build"
+# ctest -j runs tests side by side on every core already: each hotbed run keeps to one DEM thread
+# (a command's default is every core, and OpenMP threads that wait by spinning on an oversubscribed
+# machine cost many times their work; docs/performance.md). Tests that check threads set them.
+export HOTBED_THREADS="${HOTBED_THREADS:-1}"
 ctest --output-on-failure -j"$(nproc)" -LE long --timeout 900
 if [ "${HOTBED_SANITIZE:-1}" != 0 ]; then
   bash "$here/scripts/sanitize.sh" --smoke "$build-asan"
