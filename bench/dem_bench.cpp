@@ -108,8 +108,6 @@ Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     out["particle_steps_per_s"] = rate;
     out["cpu_s"] = cpu;
     out["particle_steps_per_cpu_s"] = n * static_cast<double>(o.steps) / cpu;
-    out["liggghts_serial_particle_steps_per_s"] = kLiggghtsSerialParticleStepsPerS;
-    out["ratio_to_liggghts_serial"] = rate / kLiggghtsSerialParticleStepsPerS;
     out["coordination"] = d.coordination;
     out["bed_height_m"] = d.bed_height;
     out["kinetic_energy_J"] = d.kinetic_translational;
@@ -119,8 +117,8 @@ Json run_dem_bench(const DemBenchOptions& o, std::string& text_out) {
     out["sorts"] = d.sorts;
     out["time_step"] = sys.time_step_limits().to_json();
     out["segments"] = segments;
-    text << "particle_steps_per_s = " << rate << "  (LIGGGHTS 3.8 serial on this bed: ~5.3e6; ratio " << rate / kLiggghtsSerialParticleStepsPerS
-         << ")\nmean coordination = " << d.coordination << ", bed height = " << d.bed_height
+    text << "particle_steps_per_s = " << rate
+         << "  (against LIGGGHTS measured side by side: bench/liggghts/compare.py)\nmean coordination = " << d.coordination << ", bed height = " << d.bed_height
          << " m, kinetic energy = " << d.kinetic_translational << " J (rotational " << d.kinetic_rotational
          << " J), neighbour builds = " << d.neighbour_builds << ", sorts = " << d.sorts << ", wall " << timed
          << " s (+ setup " << setup_s << " s); CPU time " << cpu << " s = "

@@ -34,9 +34,6 @@ struct DemBenchOptions {
   int threads = 0;          ///< DEM threads (0: HOTBED_THREADS, else the cores there are)
 };
 
-/// LIGGGHTS 3.8 serial on the jittered bed on this machine (bench/liggghts/README.md).
-inline constexpr double kLiggghtsSerialParticleStepsPerS = 5.3e6;
-
 /// Run the benchmark; returns the JSON result and fills `text` with the human-readable table.
 Json run_dem_bench(const DemBenchOptions& o, std::string& text_out);
 
