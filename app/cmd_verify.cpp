@@ -67,9 +67,7 @@ class VerifyCommand : public Command {
     std::vector<std::string> selected = names_;
     if (all_)
       for (const auto& n : reg.names())
-        if ((category_.empty() || reg.create(n)->category() == category_) &&
-            std::find(exclude_.begin(), exclude_.end(), n) == exclude_.end())
-          selected.push_back(n);
+        if (category_.empty() || reg.create(n)->category() == category_) selected.push_back(n);
     for (const auto& x : exclude_) {
       if (!all_)
         throw InputError::at("", 0, "--exclude", x, "leaves a case out of --all", "use it with --all");
@@ -89,6 +87,15 @@ class VerifyCommand : public Command {
       for (const auto& c : cats) allowed += (allowed.empty() ? "" : ", ") + c;
       throw InputError::at("", 0, "--category", category_, "no verification case has this category", allowed);
     }
+    // Left out after the category is known to hold cases, so an --exclude never reads as an empty category.
+    selected.erase(std::remove_if(selected.begin(), selected.end(),
+                                  [&](const std::string& n) {
+                                    return std::find(exclude_.begin(), exclude_.end(), n) != exclude_.end();
+                                  }),
+                   selected.end());
+    if (selected.empty() && all_)
+      throw InputError::at("", 0, "--exclude", exclude_.empty() ? "" : exclude_.back(),
+                           "leaves no case to run", "fewer --exclude options");
     if (selected.empty()) throw InputError("verify: name a case (see 'hotbed verify list') or use --all");
     if (!no_files_) require_output_directory(report_, "--output");
     verification::VerifyOptions opt;

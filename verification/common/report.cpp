@@ -90,6 +90,11 @@ void compare(const Json& a, const Json& b, const std::string& path, double rel, 
   }
 }
 
+bool passed(const Json& result) {
+  const Json* p = result.find("pass");
+  return p && p->type() == Json::Type::boolean && p->boolean();
+}
+
 }  // namespace
 
 std::vector<std::string> report_headline(const Json& r) {
@@ -121,24 +126,21 @@ void write_report(const std::string& dir, const std::string& command, const std:
   make_directories(dir);
   Json cases = Json::array();
   std::ostringstream md;
-  size_t passed = 0;
-  for (const auto& e : entries) {
-    const Json* p = e.result.find("pass");
-    if (p && p->type() == Json::Type::boolean && p->boolean()) ++passed;
-  }
+  size_t n_pass = 0;
+  for (const auto& e : entries)
+    if (passed(e.result)) ++n_pass;
   md << "# hotbed verification report\n\n"
      << "Every verification case, with the error it asserts, its observed order of accuracy where it is a\n"
      << "refinement study, its tolerance, its wall time and its figures. Made by\n\n"
      << "    " << command << "\n\n"
-     << passed << " of " << entries.size() << " cases pass. Wall times are those of the run that made this\n"
+     << n_pass << " of " << entries.size() << " cases pass. Wall times are those of the run that made this\n"
      << "page (they change from machine to machine and with the load; report.json holds every number).\n"
      << "`hotbed verify list` says what each case compares with what; docs/ has the method behind each.\n\n"
      << "| case | category | pass | error (the asserted measure) | observed order (expected) | tolerance | wall [s] | figures |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : entries) {
     const Json& r = e.result;
-    const Json* p = r.find("pass");
-    const bool ok = p && p->type() == Json::Type::boolean && p->boolean();
+    const bool ok = passed(r);
     std::string headline;
     for (const auto& h : report_headline(r)) {
       if (!headline.empty()) headline += "; ";
@@ -197,7 +199,7 @@ void write_report(const std::string& dir, const std::string& command, const std:
        << "\n";
   Json out = Json::object();
   out["command"] = command;
-  out["passed"] = static_cast<long>(passed);
+  out["passed"] = static_cast<long>(n_pass);
   out["cases"] = cases;
   out["excluded"] = Json(excluded);
   write_file_atomic((fs::path(dir) / "report.json").string(), out.dump(2) + "\n");
@@ -229,10 +231,7 @@ std::vector<std::string> compare_reports(const Json& committed, const Json& fres
     if (!ra || !rb) { out.push_back(name + ": no \"result\""); continue; }
     const Json* chaotic = ca.find("round_off_sensitive");
     if (chaotic && chaotic->type() == Json::Type::boolean && chaotic->boolean()) {
-      const Json* pa = ra->find("pass");
-      const Json* pb = rb->find("pass");
-      if (!pa || !pb || pa->type() != Json::Type::boolean || pb->type() != Json::Type::boolean ||
-          pa->boolean() != pb->boolean())
+      if (passed(*ra) != passed(*rb))
         out.push_back(name + ".pass: differs (a round-off-sensitive case: only its pass flag is compared)");
       continue;
     }
