@@ -80,6 +80,10 @@ struct Padded {
   }
   double& operator()(const Idx& q) { return a[id(q[0], q[1], q[2])]; }
   double operator()(const Idx& q) const { return a[id(q[0], q[1], q[2])]; }
+  /// Flat offset of a shift by one along axis d.
+  std::ptrdiff_t stride(int d) const {
+    return d == 0 ? 1 : d == 1 ? static_cast<std::ptrdiff_t>(P[0]) : static_cast<std::ptrdiff_t>(P[0]) * P[1];
+  }
 };
 
 /// Call f(q) for every index of extent e (i fastest).
@@ -278,6 +282,7 @@ void GasSolver::set_porosity(const Field& eps_next, bool reset) {
     HOTBED_VERIFY(e > 0.0 && e <= 1.0 + 1e-12, "gas: porosity " << e << " outside (0, 1]");
   if (reset) {
     eps_ = eps_next;
+    ++eps_version_;
     eps_old_ = eps_next;
     impl_->has_next = false;
     impl_->dirty = true;
@@ -394,54 +399,74 @@ void GasSolver::apply_boundary_conditions(double t) {
 StabilityLimits GasSolver::stability_limits() const {
   StabilityLimits L;
   const double nu = props_.viscosity / props_.density;
+  const double hax[3] = {grid_.h(Axis::x), grid_.h(Axis::y), grid_.h(Axis::z)};
   double conv = 0.0, u2max = 0.0;
-  for_each(grid_.cells(), [&](const Idx& q) {
-    double s = 0.0, u2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const Axis a = static_cast<Axis>(d);
-      const double um = std::max(std::abs(u_[a](q[0], q[1], q[2])),
-                                 std::abs(u_[a](q[0] + (d == 0), q[1] + (d == 1), q[2] + (d == 2))));
-      s += um / grid_.h(a);
-      u2 += um * um;
-    }
-    conv = std::max(conv, s);
-    u2max = std::max(u2max, u2);
-  });
+  {
+    const Idx e = grid_.cells();
+    const Field& fu = u_.u;
+    const Field& fv = u_.v;
+    const Field& fw = u_.w;
+    for (int k = 0; k < e[2]; ++k)
+      for (int j = 0; j < e[1]; ++j)
+        for (int i = 0; i < e[0]; ++i) {
+          const std::size_t iu = fu.index(i, j, k), iv = fv.index(i, j, k), iw = fw.index(i, j, k);
+          const double um[3] = {std::max(std::abs(fu[iu]), std::abs(fu[iu + 1])),
+                                std::max(std::abs(fv[iv]), std::abs(fv[iv + static_cast<std::size_t>(e[0])])),
+                                std::max(std::abs(fw[iw]), std::abs(fw[iw + static_cast<std::size_t>(e[0]) * e[1]]))};
+          double s = 0.0, u2 = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            s += um[d] / hax[d];
+            u2 += um[d] * um[d];
+          }
+          conv = std::max(conv, s);
+          u2max = std::max(u2max, u2);
+        }
+  }
   const double big = std::numeric_limits<double>::max();
   L.convective = conv > 0.0 ? 1.0 / conv : big;
   L.central = u2max > 0.0 ? 2.0 * nu / u2max : big;
-  // Viscous: Gershgorin bound of the explicit stress operator per face (docs/gas.md).
-  Padded E;
-  E.resize(grid_.cells());
-  copy_in(E, eps_);
-  fill_cell_ghosts(E, bc_);
-  auto trivially_zero = [&](int d) {  // one cell across d with shear-free sides: no d-derivatives
-    const BcType lo = bc_[2 * d].type, hi = bc_[2 * d + 1].type;
-    auto shear_free = [](BcType t) { return t == BcType::free_slip || t == BcType::periodic; };
-    return grid_.n(static_cast<Axis>(d)) == 1 && shear_free(lo) && shear_free(hi);
-  };
-  double lam = 0.0;
-  const double mu = props_.viscosity;
-  for (int c = 0; c < 3; ++c) {
-    const Axis ac = static_cast<Axis>(c);
-    const double hc = grid_.h(ac);
-    for_each(grid_.extent(grid::face_location(ac)), [&](const Idx& f) {
-      const Idx cp = f, cm = shifted(f, c, -1);
-      const double ecp = E(cp), ecm = E(cm);
-      const double ef = 0.5 * (ecp + ecm);
-      double own = (4.0 / 3.0) * (ecp + ecm) / (hc * hc), cross = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        if (d == c || trivially_zero(d)) continue;
-        const double hd = grid_.h(static_cast<Axis>(d));
-        const double ep = 0.25 * (ecp + ecm + E(shifted(cp, d, 1)) + E(shifted(cm, d, 1)));
-        const double em = 0.25 * (ecp + ecm + E(shifted(cp, d, -1)) + E(shifted(cm, d, -1)));
-        own += (ep + em) / (hd * hd);
-        cross += (2.0 * (ep + em) + (4.0 / 3.0) * (ecp + ecm)) / (hc * hd);
-      }
-      lam = std::max(lam, mu * (2.0 * own + cross) / (props_.density * ef));
-    });
+  // Viscous: Gershgorin bound of the explicit stress operator per face (docs/gas.md). It depends
+  // on the porosity only, so it is kept until the porosity changes.
+  if (visc_limit_version_ != eps_version_) {
+    Padded E;
+    E.resize(grid_.cells());
+    copy_in(E, eps_);
+    fill_cell_ghosts(E, bc_);
+    auto trivially_zero = [&](int d) {  // one cell across d with shear-free sides: no d-derivatives
+      const BcType lo = bc_[2 * d].type, hi = bc_[2 * d + 1].type;
+      auto shear_free = [](BcType t) { return t == BcType::free_slip || t == BcType::periodic; };
+      return grid_.n(static_cast<Axis>(d)) == 1 && shear_free(lo) && shear_free(hi);
+    };
+    const bool tz[3] = {trivially_zero(0), trivially_zero(1), trivially_zero(2)};
+    const std::ptrdiff_t sE[3] = {E.stride(0), E.stride(1), E.stride(2)};
+    const double* __restrict ea = E.a.data();
+    double lam = 0.0;
+    const double mu = props_.viscosity;
+    for (int c = 0; c < 3; ++c) {
+      const double hc = hax[c];
+      const Idx fe = grid_.extent(grid::face_location(static_cast<Axis>(c)));
+      for (int k = 0; k < fe[2]; ++k)
+        for (int j = 0; j < fe[1]; ++j)
+          for (int i = 0; i < fe[0]; ++i) {
+            const std::ptrdiff_t ip = static_cast<std::ptrdiff_t>(E.id(i, j, k)), im = ip - sE[c];
+            const double ecp = ea[ip], ecm = ea[im];
+            const double ef = 0.5 * (ecp + ecm);
+            double own = (4.0 / 3.0) * (ecp + ecm) / (hc * hc), cross = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              if (d == c || tz[d]) continue;
+              const double hd = hax[d];
+              const double ep = 0.25 * (ecp + ecm + ea[ip + sE[d]] + ea[im + sE[d]]);
+              const double em = 0.25 * (ecp + ecm + ea[ip - sE[d]] + ea[im - sE[d]]);
+              own += (ep + em) / (hd * hd);
+              cross += (2.0 * (ep + em) + (4.0 / 3.0) * (ecp + ecm)) / (hc * hd);
+            }
+            lam = std::max(lam, mu * (2.0 * own + cross) / (props_.density * ef));
+          }
+    }
+    visc_limit_ = lam > 0.0 ? 2.0 / lam : big;
+    visc_limit_version_ = eps_version_;
   }
-  L.viscous = lam > 0.0 ? 2.0 / lam : big;
+  L.viscous = visc_limit_;
   L.combined = 1.0 / (1.0 / L.convective + 1.0 / L.viscous);
   return L;
 }
@@ -552,69 +577,99 @@ StepInfo GasSolver::step(double dt) {
       }
 
   // --- momentum predictor -------------------------------------------------------------------
+  // Flat offsets into the padded arrays: a shift by one along axis d is a fixed stride of each
+  // array, so the stencil below reads plain offsets (the arithmetic is that of the formulas as
+  // written, term for term and in the same order).
   const bool central = opt_.convection == Convection::central;
+  const double hax[3] = {grid_.h(Axis::x), grid_.h(Axis::y), grid_.h(Axis::z)};
+  const bool perax[3] = {per(0), per(1), per(2)};
+  const Padded& E0 = m.E0;
+  const std::ptrdiff_t sE[3] = {E0.stride(0), E0.stride(1), E0.stride(2)};
+  const double* __restrict e0 = m.E0.a.data();
+  const double* __restrict e1 = m.E1.a.data();
+  const double* __restrict pp = m.Pp.a.data();
+  const double* __restrict dv = m.Div.a.data();
   for (int c = 0; c < 3; ++c) {
     const Axis ac = static_cast<Axis>(c);
-    const double hc = grid_.h(ac);
+    const double hc = hax[c];
     const int n = nc[c];
-    Padded& U = m.U[c];
+    const Padded& U = m.U[c];
+    const double* __restrict u = U.a.data();
+    const std::ptrdiff_t sU[3] = {U.stride(0), U.stride(1), U.stride(2)};
+    const double* mflux[3] = {m.M[0].a.data(), m.M[1].a.data(), m.M[2].a.data()};
+    std::ptrdiff_t sM[3][3], sUd[3][3];
+    for (int d = 0; d < 3; ++d)
+      for (int a = 0; a < 3; ++a) {
+        sM[d][a] = m.M[d].stride(a);
+        sUd[d][a] = m.U[d].stride(a);
+      }
     Field& us = m.ustar[ac];
-    for_each(grid_.extent(grid::face_location(ac)), [&](const Idx& f) {
-      const bool boundary = f[c] == 0 || f[c] == n;
-      if (boundary && !(per(c) && f[c] == 0)) return;
-      const Idx cp = f, cm = shifted(f, c, -1);
-      // Convection: sum over the six faces of the staggered control volume of m * phi.
-      double conv = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const double hd = grid_.h(static_cast<Axis>(d));
-        const Padded& Md = m.M[d];
-        double mp, mm, phip, phim, up, um;
-        if (d == c) {
-          mp = 0.5 * (Md(f) + Md(shifted(f, c, 1)));
-          mm = 0.5 * (Md(shifted(f, c, -1)) + Md(f));
-          up = U(shifted(f, c, 1));
-          um = U(shifted(f, c, -1));
-        } else {
-          mp = 0.5 * (Md(shifted(cm, d, 1)) + Md(shifted(cp, d, 1)));
-          mm = 0.5 * (Md(cm) + Md(cp));
-          up = U(shifted(f, d, 1));
-          um = U(shifted(f, d, -1));
+    const Field& bet = beta_[ac];
+    const Field& src = src_[ac];
+    const Field& vpf = vp_[ac];
+    const Idx fe = grid_.extent(grid::face_location(ac));
+    for (int k = 0; k < fe[2]; ++k)
+      for (int j = 0; j < fe[1]; ++j)
+        for (int i = 0; i < fe[0]; ++i) {
+          const Idx f{i, j, k};
+          const bool boundary = f[c] == 0 || f[c] == n;
+          if (boundary && !(perax[c] && f[c] == 0)) continue;
+          const std::ptrdiff_t iu = static_cast<std::ptrdiff_t>(U.id(i, j, k));
+          const std::ptrdiff_t ip = static_cast<std::ptrdiff_t>(E0.id(i, j, k)), im = ip - sE[c];  // cells cp, cm
+          // Convection: sum over the six faces of the staggered control volume of m * phi.
+          const double u0 = u[iu];
+          double conv = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            const double hd = hax[d];
+            const double* __restrict md = mflux[d];
+            const std::ptrdiff_t imd = static_cast<std::ptrdiff_t>(m.M[d].id(i, j, k));
+            double mp, mm, phip, phim, up, um;
+            if (d == c) {
+              mp = 0.5 * (md[imd] + md[imd + sM[d][c]]);
+              mm = 0.5 * (md[imd - sM[d][c]] + md[imd]);
+              up = u[iu + sU[c]];
+              um = u[iu - sU[c]];
+            } else {
+              const std::ptrdiff_t imm = imd - sM[d][c];  // the flux array at cell cm's index
+              mp = 0.5 * (md[imm + sM[d][d]] + md[imd + sM[d][d]]);
+              mm = 0.5 * (md[imm] + md[imd]);
+              up = u[iu + sU[d]];
+              um = u[iu - sU[d]];
+            }
+            const bool bp = d != c && !perax[d] && f[d] == nc[d] - 1;  // "+" face on the boundary
+            const bool bm = d != c && !perax[d] && f[d] == 0;
+            if (central || bp) phip = 0.5 * (u0 + up);
+            else phip = mp >= 0.0 ? u0 : up;
+            if (central || bm) phim = 0.5 * (u0 + um);
+            else phim = mm >= 0.0 ? um : u0;
+            conv += (mp * phip - mm * phim) / hd;
+          }
+          // Viscous stress div(eps tau), tau = mu (grad u + grad u^T - 2/3 div u I).
+          double visc = 0.0;
+          {
+            const double tp = e0[ip] * mu * (2.0 * (u[iu + sU[c]] - u0) / hc - (2.0 / 3.0) * dv[ip]);
+            const double tm = e0[im] * mu * (2.0 * (u0 - u[iu - sU[c]]) / hc - (2.0 / 3.0) * dv[im]);
+            visc += (tp - tm) / hc;
+          }
+          for (int d = 0; d < 3; ++d) {
+            if (d == c) continue;
+            const double hd = hax[d];
+            const double* __restrict ud = m.U[d].a.data();
+            const std::ptrdiff_t jp = static_cast<std::ptrdiff_t>(m.U[d].id(i, j, k)), jm = jp - sUd[d][c];
+            const double ep = 0.25 * (e0[ip] + e0[im] + e0[ip + sE[d]] + e0[im + sE[d]]);
+            const double em = 0.25 * (e0[ip] + e0[im] + e0[ip - sE[d]] + e0[im - sE[d]]);
+            const double sp = ep * mu * ((u[iu + sU[d]] - u0) / hd + (ud[jp + sUd[d][d]] - ud[jm + sUd[d][d]]) / hc);
+            const double sm = em * mu * ((u0 - u[iu - sU[d]]) / hd + (ud[jp] - ud[jm]) / hc);
+            visc += (sp - sm) / hd;
+          }
+          const double ef0 = 0.5 * (e0[ip] + e0[im]);
+          const double ef1 = 0.5 * (e1[ip] + e1[im]);
+          const std::size_t fi = us.index(i, j, k);
+          const double beta = bet[fi];
+          const double gradp = (pp[ip] - pp[im]) / hc;
+          const double rhs = rho * ef0 * u0 / dt - rho * conv + visc + src[fi] - ef1 * gradp + beta * vpf[fi];
+          us[fi] = rhs / (rho * ef1 / dt + beta);
         }
-        const double u0 = U(f);
-        const bool bp = d != c && !per(d) && f[d] == nc[d] - 1;  // "+" face on the boundary
-        const bool bm = d != c && !per(d) && f[d] == 0;
-        if (central || bp) phip = 0.5 * (u0 + up);
-        else phip = mp >= 0.0 ? u0 : up;
-        if (central || bm) phim = 0.5 * (u0 + um);
-        else phim = mm >= 0.0 ? um : u0;
-        conv += (mp * phip - mm * phim) / hd;
-      }
-      // Viscous stress div(eps tau), tau = mu (grad u + grad u^T - 2/3 div u I).
-      double visc = 0.0;
-      {
-        const double tp = m.E0(cp) * mu * (2.0 * (U(shifted(f, c, 1)) - U(f)) / hc - (2.0 / 3.0) * m.Div(cp));
-        const double tm = m.E0(cm) * mu * (2.0 * (U(f) - U(shifted(f, c, -1))) / hc - (2.0 / 3.0) * m.Div(cm));
-        visc += (tp - tm) / hc;
-      }
-      for (int d = 0; d < 3; ++d) {
-        if (d == c) continue;
-        const double hd = grid_.h(static_cast<Axis>(d));
-        const Padded& Ud = m.U[d];
-        const double ep = 0.25 * (m.E0(cp) + m.E0(cm) + m.E0(shifted(cp, d, 1)) + m.E0(shifted(cm, d, 1)));
-        const double em = 0.25 * (m.E0(cp) + m.E0(cm) + m.E0(shifted(cp, d, -1)) + m.E0(shifted(cm, d, -1)));
-        const double sp = ep * mu * ((U(shifted(f, d, 1)) - U(f)) / hd +
-                                     (Ud(shifted(cp, d, 1)) - Ud(shifted(cm, d, 1))) / hc);
-        const double sm = em * mu * ((U(f) - U(shifted(f, d, -1))) / hd + (Ud(cp) - Ud(cm)) / hc);
-        visc += (sp - sm) / hd;
-      }
-      const double ef0 = 0.5 * (m.E0(cp) + m.E0(cm));
-      const double ef1 = 0.5 * (m.E1(cp) + m.E1(cm));
-      const double beta = beta_[ac](f[0], f[1], f[2]);
-      const double gradp = (m.Pp(cp) - m.Pp(cm)) / hc;
-      const double rhs = rho * ef0 * U(f) / dt - rho * conv + visc + src_[ac](f[0], f[1], f[2]) -
-                         ef1 * gradp + beta * vp_[ac](f[0], f[1], f[2]);
-      us(f[0], f[1], f[2]) = rhs / (rho * ef1 / dt + beta);
-    });
     // Boundary faces at t^{n+1}.
     Idx e = grid_.extent(grid::face_location(ac));
     e[c] = 1;
@@ -788,39 +843,54 @@ StepInfo GasSolver::step(double dt) {
     const double h = grid_.h(ac);
     const int n = nc[c];
     Field& us = m.ustar[ac];
-    for_each(grid_.extent(grid::face_location(ac)), [&](const Idx& f) {
-      const Idx cp = f, cm = shifted(f, c, -1);
-      const double ef = 0.5 * (m.E1(cp) + m.E1(cm));
-      const double af = rho * ef / dt + beta_[ac](f[0], f[1], f[2]);
-      double grad = 0.0;
-      bool corrected = true;
-      if (f[c] > 0 && f[c] < n) {
-        grad = (phi_at(cp) - phi_at(cm)) / h;
-      } else if (per(c)) {
-        Idx w = cm;
-        w[c] = n - 1;
-        Idx e = cp;
-        e[c] = 0;
-        grad = (phi_at(e) - phi_at(w)) / h;
-      } else {
-        const int s = f[c] == 0 ? 0 : 1;
-        if (bc_[2 * c + s].type == BcType::pressure_outlet) {
-          const Idx cell = s == 0 ? cp : cm;
-          const double pb = outlet_phi(c, s, cell);
-          grad = s == 0 ? (phi_at(cell) - pb) / (0.5 * h) : (pb - phi_at(cell)) / (0.5 * h);
-        } else {
-          corrected = false;
+    const std::ptrdiff_t sc = c == 0 ? 1 : c == 1 ? nc[0] : static_cast<std::ptrdiff_t>(nc[0]) * nc[1];  // phi
+    const Field& bet = beta_[ac];
+    const Field& uold = u_[ac];
+    const double* __restrict e1 = m.E1.a.data();
+    const std::ptrdiff_t sE1 = m.E1.stride(c);
+    const Idx fe = grid_.extent(grid::face_location(ac));
+    for (int k = 0; k < fe[2]; ++k)
+      for (int j = 0; j < fe[1]; ++j)
+        for (int i = 0; i < fe[0]; ++i) {
+          const Idx f{i, j, k};
+          const std::ptrdiff_t ip = static_cast<std::ptrdiff_t>(m.E1.id(i, j, k));
+          const double ef = 0.5 * (e1[ip] + e1[ip - sE1]);
+          const std::size_t fi = us.index(i, j, k);
+          const double af = rho * ef / dt + bet[fi];
+          double grad = 0.0;
+          bool corrected = true;
+          if (f[c] > 0 && f[c] < n) {
+            const std::ptrdiff_t ci = static_cast<std::ptrdiff_t>(grid_.cell_index(i, j, k));
+            grad = (phi[ci] - phi[ci - sc]) / h;
+          } else if (per(c)) {
+            const Idx cp = f, cm = shifted(f, c, -1);
+            Idx w = cm;
+            w[c] = n - 1;
+            Idx e = cp;
+            e[c] = 0;
+            grad = (phi_at(e) - phi_at(w)) / h;
+          } else {
+            const int s = f[c] == 0 ? 0 : 1;
+            if (bc_[2 * c + s].type == BcType::pressure_outlet) {
+              const Idx cell = s == 0 ? f : shifted(f, c, -1);
+              const double pb = outlet_phi(c, s, cell);
+              grad = s == 0 ? (phi_at(cell) - pb) / (0.5 * h) : (pb - phi_at(cell)) / (0.5 * h);
+            } else {
+              corrected = false;
+            }
+          }
+          double& v = us[fi];
+          if (corrected) v -= ef / af * grad;
+          dumax = std::max(dumax, std::abs(v - uold[fi]) / dt);
         }
-      }
-      double& v = us(f[0], f[1], f[2]);
-      if (corrected) v -= ef / af * grad;
-      dumax = std::max(dumax, std::abs(v - u_[ac](f[0], f[1], f[2])) / dt);
-    });
   }
   for_each(nc, [&](const Idx& q) { p_(q[0], q[1], q[2]) += phi_at(q); });
   u_ = m.ustar;
   eps_old_ = eps_;
-  if (m.has_next) eps_ = m.eps_next;
+  if (m.has_next) {
+    eps_ = m.eps_next;
+    ++eps_version_;
+  }
   m.has_next = false;
   time_ = t1;
   last_dt_ = dt;
@@ -901,6 +971,7 @@ void GasSolver::restore(BinaryReader& r) {
   if (!phi.empty() && phi.size() != eps_.size()) r.fail("the last pressure correction has the wrong size");
   m.phi_prev = Eigen::Map<const Eigen::VectorXd>(phi.data(), static_cast<Eigen::Index>(phi.size()));
   m.dirty = true;  // the matrix is rebuilt from the restored eps, beta and dt: the same matrix
+  ++eps_version_;
 }
 
 Diagnostics GasSolver::diagnostics() const {

@@ -249,6 +249,9 @@ class GasSolver {
   Field p_, eps_, eps_old_;
   double time_ = 0.0, last_dt_ = 0.0;
   long steps_ = 0;
+  long eps_version_ = 0;                  // counts the changes of eps_: the viscous limit's cache key
+  mutable long visc_limit_version_ = -1;  // eps_version_ of visc_limit_
+  mutable double visc_limit_ = 0.0;       // viscous stability limit [s] (porosity only)
   std::array<double, 3> x_ref_{0.0, 0.0, 0.0};
   StepInfo last_{};
   std::unique_ptr<Impl> impl_;
