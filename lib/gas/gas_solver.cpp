@@ -195,6 +195,173 @@ class StencilIc0 {
   std::vector<double> lo_val_, up_val_, inv_d_;
 };
 
+/// The pressure-correction matrix of a grid without periodic axes as a 7-point stencil, and a
+/// conjugate-gradient solver preconditioned by MIC(0) on it. The same matrix and the same MIC(0)
+/// factors as the sparse-matrix path (StencilIc0 over Eigen's CG), but every neighbour is a fixed
+/// offset, so there is no index array to read and no triplet list to sort: about half the memory
+/// traffic per iteration. Cell P = i + nx (j + ny k); the matrix is
+///     (A phi)_P = d_P phi_P - sum over the six neighbours nb of c_(P,nb) phi_nb,
+/// with c stored once per pair: cx[P] couples P and P + 1 (zero where there is no neighbour or
+/// where the pinned cell 0 is involved), cy[P] P and P + nx, cz[P] P and P + nx ny.
+class StencilPcg {
+ public:
+  std::vector<double> d, cx, cy, cz;
+
+  void resize(const Idx& n) {
+    n_ = n;
+    sy_ = n[0];
+    sz_ = static_cast<std::ptrdiff_t>(n[0]) * n[1];
+    const std::size_t N = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+    d.assign(N, 0.0);
+    cx.assign(N, 0.0);
+    cy.assign(N, 0.0);
+    cz.assign(N, 0.0);
+    inv_d_.assign(N, 0.0);
+  }
+
+  /// MIC(0) in natural ordering (the formula of StencilIc0; the lower neighbours in ascending
+  /// order, as there).
+  void factorize() {
+    const double* __restrict X = cx.data();
+    const double* __restrict Y = cy.data();
+    const double* __restrict Z = cz.data();
+    auto up_sum = [&](std::ptrdiff_t j) { return ((0.0 + -X[j]) + -Y[j]) + -Z[j]; };
+    auto drop = [&](std::ptrdiff_t j, double aij) {
+      return (aij * aij + kTau * aij * (up_sum(j) - aij)) * inv_d_[static_cast<std::size_t>(j)];
+    };
+    std::ptrdiff_t P = 0;
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j)
+        for (int i = 0; i < n_[0]; ++i, ++P) {
+          const double a = d[static_cast<std::size_t>(P)];
+          double dd = a;
+          if (k > 0) dd -= drop(P - sz_, -Z[P - sz_]);
+          if (j > 0) dd -= drop(P - sy_, -Y[P - sy_]);
+          if (i > 0) dd -= drop(P - 1, -X[P - 1]);
+          if (!(dd > kSafety * a)) dd = a > 0.0 ? a : 1.0;
+          inv_d_[static_cast<std::size_t>(P)] = 1.0 / dd;
+        }
+    const std::size_t N = inv_d_.size();
+    lo_x_.assign(N, 0.0);
+    up_x_.assign(N, 0.0);
+    for (std::size_t q = 0; q < N; ++q) {
+      if (q > 0) lo_x_[q] = X[q - 1] * inv_d_[q];  // zero across a row end: X is zero there
+      up_x_[q] = X[q] * inv_d_[q];
+    }
+  }
+
+  /// y = A x.
+  void apply(const double* __restrict x, double* __restrict y) const {
+    const double* __restrict D = d.data();
+    const double* __restrict X = cx.data();
+    const double* __restrict Y = cy.data();
+    const double* __restrict Z = cz.data();
+    const int nx = n_[0];
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j) {
+        const std::ptrdiff_t R = static_cast<std::ptrdiff_t>(j) * sy_ + k * sz_;
+        double* __restrict yr = y + R;
+        for (int i = 0; i < nx; ++i) yr[i] = D[R + i] * x[R + i];
+        for (int i = 1; i < nx; ++i) yr[i] -= X[R + i - 1] * x[R + i - 1];
+        for (int i = 0; i < nx - 1; ++i) yr[i] -= X[R + i] * x[R + i + 1];
+        if (j > 0)
+          for (int i = 0; i < nx; ++i) yr[i] -= Y[R + i - sy_] * x[R + i - sy_];
+        if (j < n_[1] - 1)
+          for (int i = 0; i < nx; ++i) yr[i] -= Y[R + i] * x[R + i + sy_];
+        if (k > 0)
+          for (int i = 0; i < nx; ++i) yr[i] -= Z[R + i - sz_] * x[R + i - sz_];
+        if (k < n_[2] - 1)
+          for (int i = 0; i < nx; ++i) yr[i] -= Z[R + i] * x[R + i + sz_];
+      }
+  }
+
+  /// z = M^-1 r, M = (D + L) D^-1 (D + L^T). Row by row: the terms from the rows already swept
+  /// first (a loop the compiler vectorises), then the recurrence along the row, one multiply and
+  /// one add per cell with the products X id precomputed by factorize().
+  void precondition(const double* __restrict r, double* __restrict z) const {
+    const double* __restrict Y = cy.data();
+    const double* __restrict Z = cz.data();
+    const double* __restrict id = inv_d_.data();
+    const double* __restrict lo = lo_x_.data();
+    const double* __restrict up = up_x_.data();
+    const int nx = n_[0], ny = n_[1], nz = n_[2];
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const std::ptrdiff_t R = static_cast<std::ptrdiff_t>(j) * sy_ + k * sz_;
+        double* __restrict zr = z + R;
+        if (k > 0 && j > 0)
+          for (int i = 0; i < nx; ++i) zr[i] = (r[R + i] + Z[R + i - sz_] * z[R + i - sz_] + Y[R + i - sy_] * z[R + i - sy_]) * id[R + i];
+        else if (k > 0)
+          for (int i = 0; i < nx; ++i) zr[i] = (r[R + i] + Z[R + i - sz_] * z[R + i - sz_]) * id[R + i];
+        else if (j > 0)
+          for (int i = 0; i < nx; ++i) zr[i] = (r[R + i] + Y[R + i - sy_] * z[R + i - sy_]) * id[R + i];
+        else
+          for (int i = 0; i < nx; ++i) zr[i] = r[R + i] * id[R + i];
+        for (int i = 1; i < nx; ++i) zr[i] += lo[R + i] * zr[i - 1];
+      }
+    for (int k = nz - 1; k >= 0; --k)
+      for (int j = ny - 1; j >= 0; --j) {
+        const std::ptrdiff_t R = static_cast<std::ptrdiff_t>(j) * sy_ + k * sz_;
+        double* __restrict zr = z + R;
+        if (k < nz - 1 && j < ny - 1)
+          for (int i = 0; i < nx; ++i) zr[i] += (Y[R + i] * z[R + i + sy_] + Z[R + i] * z[R + i + sz_]) * id[R + i];
+        else if (k < nz - 1)
+          for (int i = 0; i < nx; ++i) zr[i] += Z[R + i] * z[R + i + sz_] * id[R + i];
+        else if (j < ny - 1)
+          for (int i = 0; i < nx; ++i) zr[i] += Y[R + i] * z[R + i + sy_] * id[R + i];
+        for (int i = nx - 2; i >= 0; --i) zr[i] += up[R + i] * zr[i + 1];
+      }
+  }
+
+  /// Preconditioned CG from the guess in x until |b - A x| <= tol |b| or max_it iterations, as
+  /// Eigen's ConjugateGradient counts them. Returns whether it converged; iterations and the
+  /// relative residual reached in *iters and *err.
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol, int max_it, int* iters, double* err) const {
+    const Eigen::Index N = b.size();
+    Eigen::VectorXd r(N), z(N), p(N), q(N);
+    apply(x.data(), q.data());
+    r = b - q;
+    const double bnorm2 = b.squaredNorm();
+    *iters = 0;
+    if (bnorm2 == 0.0) {
+      x.setZero();
+      *err = 0.0;
+      return true;
+    }
+    const double threshold = std::max(tol * tol * bnorm2, std::numeric_limits<double>::min());
+    double rnorm2 = r.squaredNorm();
+    if (rnorm2 < threshold) {
+      *err = std::sqrt(rnorm2 / bnorm2);
+      return true;
+    }
+    precondition(r.data(), p.data());
+    double rz = r.dot(p);
+    int it = 0;
+    while (it < max_it) {
+      apply(p.data(), q.data());
+      const double alpha = rz / p.dot(q);
+      x += alpha * p;
+      r -= alpha * q;
+      rnorm2 = r.squaredNorm();
+      if (rnorm2 < threshold) break;
+      precondition(r.data(), z.data());
+      const double rz_old = rz;
+      rz = r.dot(z);
+      p = z + (rz / rz_old) * p;
+      ++it;
+    }
+    *iters = it;
+    *err = std::sqrt(rnorm2 / bnorm2);
+    return *err <= tol;
+  }
+
+ private:
+  static constexpr double kTau = 0.97, kSafety = 0.25;  // as StencilIc0
+  Idx n_{0, 0, 0};
+  std::ptrdiff_t sy_ = 0, sz_ = 0;
+  std::vector<double> inv_d_, lo_x_, up_x_;  // 1 / d; X[P-1] / d_P and X[P] / d_P (the row recurrences)
+};
+
 }  // namespace
 
 struct GasSolver::Impl {
@@ -211,6 +378,8 @@ struct GasSolver::Impl {
                                            StencilIc0>> cg_ic;
   std::unique_ptr<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                                            Eigen::DiagonalPreconditioner<double>>> cg_jac;
+  StencilPcg stencil;         // the same matrix as a stencil (grids without periodic axes)
+  bool use_stencil = false;
   bool dirty = true;
   double matrix_dt = -1.0;
   bool has_outlet = false;
@@ -727,6 +896,38 @@ StepInfo GasSolver::step(double dt) {
   };
   const bool pin = !m.has_outlet;
   if (m.dirty || dt != m.matrix_dt) {
+    m.use_stencil = opt_.preconditioner == PressurePreconditioner::incomplete_cholesky && !per(0) && !per(1) && !per(2);
+  }
+  if (m.use_stencil && (m.dirty || dt != m.matrix_dt)) {
+    StencilPcg& S = m.stencil;
+    S.resize(nc);
+    double* const cpl[3] = {S.cx.data(), S.cy.data(), S.cz.data()};
+    for_each(nc, [&](const Idx& q) {
+      const std::size_t row = grid_.cell_index(q[0], q[1], q[2]);
+      double diag = 0.0;
+      for (int c = 0; c < 3; ++c) {  // the same terms in the same order as the triplets below
+        const double h = grid_.h(static_cast<Axis>(c));
+        for (int s = 0; s < 2; ++s) {
+          const Idx f = s == 0 ? q : shifted(q, c, 1);
+          const bool at_boundary = s == 0 ? q[c] == 0 : q[c] == nc[c] - 1;
+          if (at_boundary) {
+            if (bc_[2 * c + s].type == BcType::pressure_outlet) diag += coef(c, f, 0.5 * h);
+            continue;
+          }
+          const double cf = coef(c, f, h);
+          diag += cf;
+          if (s == 1 && !(pin && row == 0)) cpl[c][row] = cf;
+        }
+      }
+      S.d[row] = pin && row == 0 ? 1.0 : diag;
+    });
+    S.factorize();
+    m.cg_ic.reset();
+    m.cg_jac.reset();
+    m.dirty = false;
+    m.matrix_dt = dt;
+  }
+  if (!m.use_stencil && (m.dirty || dt != m.matrix_dt)) {
     std::vector<Eigen::Triplet<double>> T;
     T.reserve(static_cast<std::size_t>(N) * 7);
     for_each(nc, [&](const Idx& q) {
@@ -805,7 +1006,10 @@ StepInfo GasSolver::step(double dt) {
     const double rel = opt_.pressure_tolerance * snorm / bnorm;
     bool ok = false;
     double err = 0.0;
-    if (m.cg_ic) {
+    if (m.use_stencil) {
+      if (m.phi_prev.size() == N) phi = m.phi_prev;
+      ok = m.stencil.solve(b, phi, rel, opt_.pressure_max_iterations, &info.pressure_iterations, &err);
+    } else if (m.cg_ic) {
       m.cg_ic->setTolerance(rel);
       m.cg_ic->setMaxIterations(opt_.pressure_max_iterations);
       phi = m.phi_prev.size() == N ? Eigen::VectorXd(m.cg_ic->solveWithGuess(b, m.phi_prev)) : Eigen::VectorXd(m.cg_ic->solve(b));

@@ -57,6 +57,20 @@ BOOST_AUTO_TEST_CASE(comparison_finds_what_changed) {
   BOOST_REQUIRE_EQUAL(lost.size(), 1u);
   BOOST_CHECK(lost[0].find("case_b") != std::string::npos);
   BOOST_CHECK_EQUAL(compare_reports(report(2.5e-3, 1.0, true, false), base).size(), 1u);
+  // A solver residual moves with the solver's last iteration: a factor 2 is the same, 1e3 is not.
+  Json res_a = report(2.5e-3, 1.0, true, false), res_b = res_a, res_c = res_a;
+  auto set_residual = [](Json& rep, double v) {
+    Json cs = Json::array();
+    Json c = rep.find("cases")->items()[0];
+    c["result"]["max_divergence_per_s"] = v;
+    cs.push_back(c);
+    rep["cases"] = cs;
+  };
+  set_residual(res_a, 8.5e-9);
+  set_residual(res_b, 1.5e-8);
+  set_residual(res_c, 1.5e-5);
+  BOOST_CHECK(compare_reports(res_a, res_b).empty());
+  BOOST_CHECK_EQUAL(compare_reports(res_a, res_c).size(), 1u);
   // A round-off-sensitive (chaotic) case: only its pass flag counts.
   Json chaotic = report(2.5e-3, 1.0, true, false);
   Json changed = report(9.9e-3, 1.0, true, false);

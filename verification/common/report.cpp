@@ -43,6 +43,17 @@ std::string cell(const std::string& s) {
   return out;
 }
 
+constexpr double kResidualCeiling = 1e-6, kResidualFactor = 10.0;
+
+/// The last key of a path like "case.levels[1].max_divergence_per_s" names a residual of a
+/// balance or a linear solve (asserted below a bound by its case's pass flag).
+bool is_residual_key(const std::string& path) {
+  const std::string key = path.substr(path.find_last_of('.') == std::string::npos ? 0 : path.find_last_of('.') + 1);
+  for (const char* w : {"residual", "divergence", "imbalance", "mismatch", "drift"})
+    if (key.find(w) != std::string::npos) return true;
+  return false;
+}
+
 void compare(const Json& a, const Json& b, const std::string& path, double rel, double floor,
              std::vector<std::string>& out) {
   if (a.type() != b.type()) {
@@ -53,7 +64,14 @@ void compare(const Json& a, const Json& b, const std::string& path, double rel, 
     case Json::Type::number: {
       const double x = a.number(), y = b.number();
       const double m = std::max(std::abs(x), std::abs(y));
-      const bool same = (std::isnan(x) && std::isnan(y)) || m < floor || std::abs(x - y) <= rel * m;
+      bool same = (std::isnan(x) && std::isnan(y)) || m < floor || std::abs(x - y) <= rel * m;
+      if (!same && m < kResidualCeiling && is_residual_key(path)) {
+        // A solver residual at the level of the linear solver's tolerance: its digits follow the
+        // last iteration (any change to the solver moves them); a broken balance is orders of
+        // magnitude larger. Equal within a factor of kResidualFactor.
+        const double lo = std::min(std::abs(x), std::abs(y));
+        same = lo * kResidualFactor >= m;
+      }
       if (!same) out.push_back(path + ": committed " + fmt(x) + ", now " + fmt(y));
       break;
     }

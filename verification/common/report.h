@@ -35,7 +35,10 @@ void write_report(const std::string& dir, const std::string& command, const std:
 /// compared), the same pass flags, and (except in cases marked "round_off_sensitive") every
 /// number equal to `rel_tol` relative (numbers both below `floor` in magnitude count as equal:
 /// round-off). What a machine changes is not compared: keys holding "wall" or "cpu" (times) or
-/// ending in "steps_per_s" (throughput), and "files" (paths). Returns one line per difference (empty: the same).
+/// ending in "steps_per_s" (throughput), and "files" (paths). Residuals of a balance or a linear
+/// solve below 1e-6 (keys holding "residual", "divergence", "imbalance", "mismatch" or "drift")
+/// count as equal within a factor of 10: their digits follow the solver's last iteration.
+/// Returns one line per difference (empty: the same).
 std::vector<std::string> compare_reports(const Json& committed, const Json& fresh, double rel_tol = 1e-3,
                                          double floor = 1e-9);
 
