@@ -17,7 +17,8 @@ Fields (2-D in the x-z plane, no y dependence, u_y = 0; domain [0,1]^2):
     so div(eps u) = Laplacian(chi) = -d(eps)/dt exactly.
     p = 0.5 sin(2 x + 0.5) cos(1.5 z) Q(t)
 steady:    T = W = Q = 1
-transient: T = cos(2 t), W = 1 + 0.4 sin(5 t), Q = 1 + 0.3 cos(4 t)
+transient: T = cos(2 k t), W = 1 + 0.4 sin(5 k t), Q = 1 + 0.3 cos(4 k t), k = FlowParams::time_rate
+           (1 by default; a larger k makes the time error of a step larger against the space error)
 
 Run:  /usr/bin/python3 scripts/mms/derive_flow_mms.py > verification/mms/mms_flow_generated.h
 """
@@ -25,14 +26,15 @@ import sympy as sp
 
 x, y, z, t = sp.symbols('x y z t', real=True)
 rho, mu, beta, vpx, vpz = sp.symbols('rho mu beta vpx vpz', real=True)
+k = sp.symbols('k', positive=True)  # time-rate multiplier of the transient (FlowParams::time_rate)
 pi = sp.pi
 
 
 def fields(transient):
     if transient:
-        T = sp.cos(2 * t)
-        W = 1 + sp.Rational(2, 5) * sp.sin(5 * t)
-        Q = 1 + sp.Rational(3, 10) * sp.cos(4 * t)
+        T = sp.cos(2 * k * t)
+        W = 1 + sp.Rational(2, 5) * sp.sin(5 * k * t)
+        Q = 1 + sp.Rational(3, 10) * sp.cos(4 * k * t)
     else:
         T = W = Q = sp.Integer(1)
     eps = sp.Rational(65, 100) + sp.Rational(3, 10) * sp.cos(pi * x) * sp.cos(pi * z) * T
@@ -72,8 +74,8 @@ def emit(name, exprs):
     reps, red = sp.cse([exprs[n] for n in names], optimizations='basic')
     out = []
     out.append(f'inline FlowValues {name}(double x, double z, double t, const FlowParams& P) {{')
-    out.append('  const double rho = P.rho, mu = P.mu, beta = P.beta, vpx = P.vpx, vpz = P.vpz;')
-    out.append('  (void)t; (void)rho; (void)mu; (void)beta; (void)vpx; (void)vpz;')
+    out.append('  const double rho = P.rho, mu = P.mu, beta = P.beta, vpx = P.vpx, vpz = P.vpz, k = P.time_rate;')
+    out.append('  (void)t; (void)rho; (void)mu; (void)beta; (void)vpx; (void)vpz; (void)k;')
     for s, e in reps:
         out.append(f'  const double {s} = {sp.ccode(e)};')
     out.append('  FlowValues v;')
@@ -103,6 +105,7 @@ struct FlowParams {
   double beta = 10.0; ///< drag coefficient [kg/(m^3 s)]
   double vpx = 0.1;   ///< particle velocity x [m/s]
   double vpz = -0.2;  ///< particle velocity z [m/s]
+  double time_rate = 1.0;  ///< transient only: k, multiplies the angular frequencies 2, 5, 4 rad/s of T, W, Q [-]
 };
 
 struct FlowValues {
