@@ -1,14 +1,22 @@
 // Verification cases of the gas flow solver, run by `hotbed verify NAME`:
-//   mms_flow_steady          manufactured solution, central convection, observed order ~2
-//   mms_flow_steady_upwind   same, first-order upwind convection at a higher cell Peclet number, ~1
+//   mms_flow_steady          manufactured solution, central convection, mu = 0.1 Pa s, observed order ~2
+//   mms_flow_steady_upwind   same, first-order upwind convection at mu = 0.01 Pa s (a ten times
+//                            higher cell Peclet number), ~1
+//   mms_flow_steady_lowvisc  central convection on the problem of mms_flow_steady_upwind (mu = 0.01
+//                            Pa s): the two schemes on one problem, ~2
 //   mms_flow_transient       time-dependent eps, u, p (dt ~ h^2, so the first-order time error is
 //                            O(h^2) too), observed order ~2
+//   mms_flow_dt              the time step alone: the transient solution fifteen times faster on
+//                            one 32 x 32 grid, dt halved from 2e-3 s, observed order in time ~1
 //   poiseuille_plane         plane Poiseuille flow: profile and pressure drop, order 2
 //   porous_uniform_flow      uniform flow through a uniform porous medium with prescribed drag:
 //                            the pressure gradient is exact on every grid
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <ostream>
+#include <sstream>
+#include <vector>
 
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
@@ -49,8 +57,8 @@ class FlowMmsCase : public VerificationCase {
   std::string category() const override { return "gas"; }
   std::string description() const override {
     return std::string("gas momentum + mass manufactured solution (") + (transient_ ? "transient" : "steady") +
-           ", eps 0.35..0.95, " + gas::convection_name(conv_) + " convection) vs exact u, p; expected order " +
-           std::to_string(static_cast<int>(expected_));
+           ", eps 0.35..0.95, " + gas::convection_name(conv_) + " convection, mu = " + viscosity_text() +
+           " Pa s) vs exact u, p; expected order " + std::to_string(static_cast<int>(expected_));
   }
   Json run(const VerifyOptions& o) const override {
     WallTimer total;
@@ -92,6 +100,11 @@ class FlowMmsCase : public VerificationCase {
   }
 
  private:
+  std::string viscosity_text() const {
+    std::ostringstream t;
+    t << mu_;
+    return t.str();
+  }
   std::string name_;
   bool transient_;
   gas::Convection conv_;
@@ -106,9 +119,97 @@ class MmsSteadyUpwind : public FlowMmsCase {
  public:
   MmsSteadyUpwind() : FlowMmsCase("mms_flow_steady_upwind", false, gas::Convection::upwind, 0.01, 1.0) {}
 };
+class MmsSteadyLowVisc : public FlowMmsCase {
+ public:
+  MmsSteadyLowVisc() : FlowMmsCase("mms_flow_steady_lowvisc", false, gas::Convection::central, 0.01, 2.0) {}
+};
 class MmsTransient : public FlowMmsCase {
  public:
   MmsTransient() : FlowMmsCase("mms_flow_transient", true, gas::Convection::central, 0.1, 2.0) {}
+};
+
+// The gas-flow time step alone, at a fixed grid. The step is forward Euler for convection, stress
+// and the source (taken at t^n), backward Euler for the drag, with a first-order incremental
+// pressure correction (docs/gas.md, section 3): formal order 1 in time. At the transient's own rate
+// and mu = 0.1 Pa s no grid can show it: the explicit viscous limit (dt ~ h^2) keeps the time error
+// a few per cent of the space error at every stable step (h = 1/16: u_l2 1.656e-3 at dt = 1.3e-3 s,
+// 1.735e-3 at dt / 16). So the case runs the same manufactured fields fifteen times faster
+// (time_rate 15: T = cos 30t, W = 1 + 0.4 sin 75t, Q = 1 + 0.3 cos 60t) at mu = 0.02 Pa s, where the
+// step limit (central convection: 2 nu / |u|^2, about 2e-3 s here) no longer shrinks as h^2, on
+// 32 x 32 cells to t = 0.2 s, dt = 2e-3 s / 2^l. Asserted: the observed order of u_l2 over the two
+// finest steps within 1 +- 0.15; u_l2 at dt = 2.5e-4 s (level 3) below 5e-3 m/s; and the space error left
+// at dt -> 0, estimated from the two finest levels as the RMS of 2 e(dt_L) - e(dt_{L-1}) (e = u -
+// u_exact per face; the first-order time error cancels), below a quarter of the finest error: the
+// errors measured are time errors.
+class MmsTimeStep : public VerificationCase {
+ public:
+  static constexpr int kCells = 32;
+  static constexpr double kViscosity = 0.02;  // Pa s
+  static constexpr double kTimeRate = 15.0;   // -
+  static constexpr double kDt0 = 2e-3;        // s
+  static constexpr int kStatedLevel = 3;      // dt = kDt0 / 8 = 2.5e-4 s
+  static constexpr double kStatedBound = 5e-3;  // m/s, u_l2 at kStatedLevel
+  static constexpr double kSpaceShare = 0.25;   // space error estimate / finest u_l2, at most
+
+  std::string name() const override { return "mms_flow_dt"; }
+  std::string category() const override { return "gas"; }
+  std::string description() const override {
+    return "gas transient manufactured solution at time rate 15, mu = 0.02 Pa s, central convection, one 32 x 32 "
+           "grid, dt = 2e-3 s / 2^l vs exact u; expected order in time 1 (forward Euler, implicit drag)";
+  }
+  Json run(const VerifyOptions& o) const override {
+    WallTimer total;
+    const int levels = std::max(kStatedLevel + 1, level_count(o, 4, 5));
+    ConvergenceStudy study(name(), "dt [s]", "u_l2", 1.0, 0.15);
+    FlowMmsSpec spec;
+    spec.transient = true;
+    spec.n = kCells;
+    spec.params.mu = kViscosity;
+    spec.params.time_rate = kTimeRate;
+    std::vector<double> e_prev, e_last;
+    for (int l = 0; l < levels; ++l) {
+      spec.dt = kDt0 / static_cast<double>(1 << l);
+      FlowMmsResult r = run_flow_mms(spec);
+      LevelResult L;
+      L.h = r.dt;
+      L.unknowns = r.steps;
+      L.errors = {{"u_l2", r.u_l2}, {"u_linf", r.u_linf}, {"p_l2", r.p_l2}, {"p_linf", r.p_linf}};
+      L.wall_s = r.wall_s;
+      study.add(L);
+      if (o.log)
+        *o.log << name() << ": n = " << spec.n << ", " << r.steps << " steps of dt = " << r.dt << " s, u_l2 "
+               << r.u_l2 << " m/s, " << r.wall_s << " s\n";
+      e_prev = std::move(e_last);
+      e_last = std::move(r.u_error);
+    }
+    // Richardson in time: 2 e(dt/2) - e(dt) removes the O(dt) error and leaves the space error.
+    double s2 = 0.0;
+    for (size_t i = 0; i < e_last.size(); ++i) s2 += std::pow(2.0 * e_last[i] - e_prev[i], 2);
+    const double space = std::sqrt(s2 / static_cast<double>(e_last.size()));
+    const double finest = study.levels().back().error("u_l2");
+    const double stated = study.levels()[kStatedLevel].error("u_l2");
+    const double order = study.observed();
+    const bool pass = study.pass() && order <= 1.0 + 0.15 && stated < kStatedBound && space <= kSpaceShare * finest;
+    if (o.log)
+      *o.log << name() << ": space error estimate (dt -> 0) " << space << " m/s = " << space / finest
+             << " of the finest error; u_l2 at dt = " << study.levels()[kStatedLevel].h << " s: " << stated
+             << " m/s (bound " << kStatedBound << ")\n";
+    Json extra = Json::object();
+    extra["formal_time_order"] = 1.0;
+    extra["cells_per_direction"] = kCells;
+    extra["viscosity_Pa_s"] = kViscosity;
+    extra["time_rate"] = kTimeRate;
+    extra["t_end_s"] = spec.t_end;
+    extra["stated_level_dt_s"] = study.levels()[kStatedLevel].h;
+    extra["stated_level_u_l2"] = stated;
+    extra["stated_level_bound"] = kStatedBound;
+    extra["space_error_estimate_u_l2"] = space;
+    extra["space_error_share"] = space / finest;
+    extra["space_error_share_bound"] = kSpaceShare;
+    extra["p_l2_observed_order"] = study.orders("p_l2").back();
+    extra["u_linf_observed_order"] = study.orders("u_linf").back();
+    return finish(study, name(), o, pass, total.seconds(), extra);
+  }
 };
 
 class PoiseuilleCase : public VerificationCase {
@@ -219,7 +320,9 @@ class PorousCase : public VerificationCase {
 
 HOTBED_REGISTER(VerificationCase, MmsSteady, "mms_flow_steady")
 HOTBED_REGISTER(VerificationCase, MmsSteadyUpwind, "mms_flow_steady_upwind")
+HOTBED_REGISTER(VerificationCase, MmsSteadyLowVisc, "mms_flow_steady_lowvisc")
 HOTBED_REGISTER(VerificationCase, MmsTransient, "mms_flow_transient")
+HOTBED_REGISTER(VerificationCase, MmsTimeStep, "mms_flow_dt")
 HOTBED_REGISTER(VerificationCase, PoiseuilleCase, "poiseuille_plane")
 HOTBED_REGISTER(VerificationCase, PorousCase, "porous_uniform_flow")
 

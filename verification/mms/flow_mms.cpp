@@ -150,9 +150,11 @@ FlowMmsResult run_flow_mms(const FlowMmsSpec& s) {
   const Field& ua = gas.velocity()[static_cast<Axis>(ax.A)];
   const Field& ub = gas.velocity()[static_cast<Axis>(ax.B)];
   double su = 0.0, area = 0.0;
+  r.u_error.reserve(2 * static_cast<size_t>(s.n) * (s.n + 1));
   for (int k = 0; k < s.n; ++k)
     for (int i = 0; i <= s.n; ++i) {
       const double e = at(ua, ax.idx(i, k)) - exact(s, i * h, (k + 0.5) * h, t).ux;
+      r.u_error.push_back(e);
       su += e * e * h * h;
       area += h * h;
       if (std::abs(e) > r.u_linf) r.where_u_linf = {i * h, 0.0, (k + 0.5) * h};
@@ -161,6 +163,7 @@ FlowMmsResult run_flow_mms(const FlowMmsSpec& s) {
   for (int k = 0; k <= s.n; ++k)
     for (int i = 0; i < s.n; ++i) {
       const double e = at(ub, ax.idx(i, k)) - exact(s, (i + 0.5) * h, k * h, t).uz;
+      r.u_error.push_back(e);
       su += e * e * h * h;
       area += h * h;
       if (std::abs(e) > r.u_linf) r.where_u_linf = {(i + 0.5) * h, 0.0, k * h};

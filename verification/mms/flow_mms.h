@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "lib/gas/gas_solver.h"
 #include "verification/mms/mms_flow_generated.h"
@@ -38,6 +39,10 @@ struct FlowMmsResult {
   double wall_s = 0.0;
   double final_velocity_change = 0.0;  ///< steady: max |du/dt| at the last step [m/s^2]
   std::array<double, 3> where_u_linf{}, where_p_linf{};  ///< positions of the largest errors [m]
+  /// u - u_exact on every face at the end [m/s], in a fixed order (the A faces, then the B faces),
+  /// all of weight h^2: u_l2 is its root mean square. Two runs on one grid can be combined (the
+  /// time-step case extrapolates two of them to dt = 0 to estimate the error left by space alone).
+  std::vector<double> u_error;
 };
 
 FlowMmsResult run_flow_mms(const FlowMmsSpec& spec);
