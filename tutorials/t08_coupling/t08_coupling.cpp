@@ -15,10 +15,18 @@
 //       closing.
 //   Builds on: t02 (fixed bed), t04 (gas flow), t05 (gas energy), t06-t07 (DEM).
 //
+// Scenes: one file per part, beside this file: settling.toml, fixed_bed.toml, bubbling.toml (the
+// last builds on scenes/paper/bubbling_h05_u05.toml). The command line is that of the other
+// tutorials (tutorials/common/scene_cli.h): the scene argument is part 3's, --settling-scene and
+// --fixed-bed-scene name the others, and every --set applies to all three parts (the settling part
+// then sets its own cell size, domain.size and arrangement.region_min, last).
+//
 // Sample runs
 //   t08_coupling                          all three parts; CSV and figures in t08-out/
 //   t08_coupling --check                  what CTest runs: exit 1 if a part misses its tolerance
-//   t08_coupling --bubbling-time 0.3      run the bubbling bed longer [s]
+//   t08_coupling --bubbling-time 0.3      run the bubbling bed longer [s] (its time.end)
+//   t08_coupling --set coupling.kernel=satellite      another kernel, in all three parts
+//   t08_coupling --set closures.drag=di_felice_1994   another drag law (part 1 predicts with it too)
 //
 // Equations
 //   drag (paper Eqs. 3-4, model A):  F_d = 3 pi mu d eps F(eps, Re) (u - v),  Re = rho d eps |u - v| / mu
@@ -31,83 +39,114 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "closures/nusselt.h"
-#include "hotbed_paper_scene.h"
 #include "lib/core/error.h"
 #include "lib/core/registry.h"
 #include "lib/core/timer.h"
 #include "lib/io/atomic_file.h"
 #include "lib/io/gnuplot.h"
 #include "lib/sim/diagnostics.h"
+#include "tutorials/common/scene_cli.h"
 #include "verification/coupling/coupled_run.h"
 #include "verification/fixed_bed/fixed_bed_problem.h"
 
 using namespace hotbed;
-using hotbed::verification::coupling_cases::CoupledRun;
 using hotbed::verification::coupling_cases::terminal_slip;
+
+namespace {
+
+// ---- set up: a scene from its file, the command line's --set, then the part's own settings --------
+// The scene, its checked pipeline and the Simulation are kept together (the Simulation refers to
+// both). The part's settings come last: they define the part (the settling sweep's cell size).
+struct Part {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<sim::Pipeline> pipeline;
+  std::unique_ptr<sim::Simulation> sim;
+  Part(const std::string& file, std::vector<std::string> sets, const std::vector<std::string>& own = {}) {
+    sets.insert(sets.end(), own.begin(), own.end());
+    scene = std::make_unique<Scene>(Scene::from_file(file, sets));
+    pipeline = std::make_unique<sim::Pipeline>(sim::check_scene(*scene));
+    sim = std::make_unique<sim::Simulation>(*scene, *pipeline, nullptr);
+  }
+  void advance_to(double t) {
+    while (sim->time() < t - 1e-9 * sim->dt()) sim->step();
+  }
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   try {
     // --- set up: options ---------------------------------------------------------------------------
     CLI::App app{"t08: the coupled CFD-DEM with heat: settling particle, heated fixed bed, bubbling bed"};
-    bool check = false;
-    double bubbling_time = 0.1;
-    std::string output = "t08-out";
-    app.add_flag("--check", check,
-                 "exit 1 if the settling error at h = 16 d exceeds 1 %, the fixed-bed deviation 0.02 or the bubbling "
-                 "bed's energy residual 1e-8");
-    app.add_option("--bubbling-time", bubbling_time, "simulated time of the bubbling bed [s]")->check(CLI::Range(0.02, 10.0));
-    app.add_option("--output", output, "directory for the CSV and the gnuplot figures");
-    CLI11_PARSE(app, argc, argv);
-    std::cout << "t08: bubbling time = " << bubbling_time << " s, output = " << output << "\n";
+    tutorials::SceneCli cli;
+    std::string settling_file = T08_DIR "/settling.toml", fixed_bed_file = T08_DIR "/fixed_bed.toml";
+    double bubbling_time = 0.0;
+    tutorials::add_scene_options(app, cli, T08_DIR "/bubbling.toml",
+                                 "exit 1 if the settling error at h = 16 d exceeds 1 %, the fixed-bed deviation 0.02 or the "
+                                 "bubbling bed's energy residual 1e-8");
+    app.add_option("--settling-scene", settling_file, "part 1's scene (default: " + settling_file + ")");
+    app.add_option("--fixed-bed-scene", fixed_bed_file, "part 2's scene (default: " + fixed_bed_file + ")");
+    app.add_option("--bubbling-time", bubbling_time, "simulated time of the bubbling bed [s] (its time.end; default: the scene's)")
+        ->check(CLI::Range(0.02, 10.0));
+    if (const int code = tutorials::parse(app, argc, argv); code >= 0) return code;
+    tutorials::use_check_settings(cli, "t08 (part 3)", {});
+    const std::string output = cli.output.empty() ? Scene::from_file(cli.scene_file, cli.sets).string("output.directory") : cli.output;
+    std::cout << "t08: part 1 " << settling_file << ", part 2 " << fixed_bed_file << " (with the same --set), output = " << output << "\n";
     std::filesystem::create_directories(output);
     bool ok = true;
 
     // --- 1. couple: one particle settling ----------------------------------------------------------
-    // A 0.2 mm sphere of 2500 kg/m^3 in a water-like fluid (1000 kg/m^3, 1e-3 Pa s). The scene
-    // names drag (the particle feels the closure's force, the fluid the opposite), the pressure
-    // gradient force (buoyancy, and the pressure of the fluid the particle pushes) and porosity
-    // (the fluid sees the particle's volume). No contacts: a lone particle needs no neighbour
-    // search, and the DEM time step then has no Rayleigh limit.
-    std::cout << "\n1. one particle settling (Beetstra drag, trilinear kernel)\n"
-              << "   h/d   v_t [m/s]   prediction   error     wall [s]\n";
-    const double d = 2.0e-4, rho_p = 2500.0, rho_f = 1000.0, mu = 1.0e-3, g = 9.81;
-    const double V = std::numbers::pi * d * d * d / 6.0, weight = (rho_p - rho_f) * V * g;
+    // settling.toml: a 0.2 mm sphere of 2500 kg/m^3 in a water-like fluid, six effects (no contacts:
+    // a lone particle needs no neighbour search, and the DEM step then has no Rayleigh limit). The
+    // cell size h is swept: 8 x 8 x 16 cells of h, the particle started at (4.3 h, 3.8 h, 12.4 h).
+    std::cout << "\n1. one particle settling (" << settling_file << ")\n";
     std::vector<double> hs, errs;
     double err16 = 0.0;
+    bool header = true;
     for (double r : {2.0, 4.0, 8.0, 16.0}) {
-      const double h = r * d;
-      std::ostringstream s;
-      s.precision(17);
-      s << "[scene]\nname = \"t08_settling\"\n[domain]\nsize = [" << 8 * h << ", " << 8 * h << ", " << 16 * h << "]\n"
-        << "[grid]\ncells = [8, 8, 16]\n"
-        << "[physics]\neffects = [\"gas_flow\", \"gravity\", \"porosity\", \"drag\", \"pressure_gradient_force\", "
-           "\"particle_motion\"]\n"
-        << "[gas]\ndensity = 1000.0\nviscosity = 1.0e-3\n[particles]\ndiameter = " << d << "\ndensity = 2500.0\n"
-        << "[arrangement]\ntype = \"lattice\"\ncount = 1\nspacing = " << d << "\njitter = 0.0\nregion_min = ["
-        << 4.3 * h - 0.5 * d << ", " << 3.8 * h - 0.5 * d << ", " << 12.4 * h - 0.5 * d << "]\n";
-      for (const char* side : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
-        s << "[boundary." << side << "]\ntype = \"no_slip\"\n";
-      s << "[time]\ndt_gas = 1.0e-3\ndt_dem = 1.0e-4\n";
+      const Scene base = Scene::from_file(settling_file, cli.sets);
+      const double d = base.real("particles.diameter"), h = r * d;
+      const std::vector<std::string> own = {
+          "domain.size=[" + num(8 * h) + ", " + num(8 * h) + ", " + num(16 * h) + "]",
+          "arrangement.region_min=[" + num(4.3 * h - 0.5 * d) + ", " + num(3.8 * h - 0.5 * d) + ", " + num(12.4 * h - 0.5 * d) + "]"};
       WallTimer wt;
-      CoupledRun run(s.str(), "t08 settling");
+      Part run(settling_file, cli.sets, own);
+      const Scene& S1 = *run.scene;
+      const double rho_p = S1.real("particles.density"), rho_f = S1.real("gas.density"), mu = S1.real("gas.viscosity");
+      const double g = std::fabs(S1.reals("physics.gravity")[2]);
+      const double V = std::numbers::pi * d * d * d / 6.0, weight = (rho_p - rho_f) * V * g;
+      if (header) {
+        std::cout << "   " << S1.string("closures.drag") << " drag, " << S1.string("coupling.kernel") << " kernel\n"
+                  << "   h/d   v_t [m/s]   prediction   error     wall [s]\n";
+        header = false;
+      }
       run.advance_to(0.05);  // 9 response times m/c: at terminal velocity
       // --- advance and post-process: average over several cell crossings (the particle's own wake
       // depends on where in its cell it is)
       double sv = 0.0, se = 0.0;
       int n = 0;
       const auto& st = run.sim->state();
-      while (run.sim->time() < 0.15 - 1e-12) {
+      const double end1 = S1.real("time.end");
+      while (run.sim->time() < end1 - 1e-12) {
         run.sim->step();
         sv += -st.particles->dem->particles().velocity[0].z;
         se += st.x.eps[0];
         ++n;
       }
-      const double vt = sv / n, w = terminal_slip("beetstra_2007", weight, d, mu, rho_f, se / n);
+      const double vt = sv / n, w = terminal_slip(S1.string("closures.drag"), weight, d, mu, rho_f, se / n);
       const double e = vt / w - 1.0;
       std::printf("   %3.0f   %.6f    %.6f     %+.4f   %.2f\n", r, vt, w, e, wt.seconds());
       hs.push_back(r);
@@ -121,45 +160,45 @@ int main(int argc, char** argv) {
     ok = ok && ok1;
 
     // --- 2. the heated fixed bed of the paper's Section 3 ------------------------------------------
-    // Frozen particles (no particle_motion: no DEM step, no contact search): gas_flow through the
-    // porosity of the bed, gas_energy, particle_energy and interphase_heat. One 4 mm column with
-    // periodic sides is the paper's 25 x 25 x 125 bed (every column is the same).
-    std::cout << "\n2. the paper's fixed bed, U = 0.01 m/s, t = 10 s\n";
-    std::ostringstream fb;
-    fb << "[scene]\nname = \"t08_fixed_bed\"\n[domain]\nsize = [0.004, 0.004, 0.5]\n[grid]\ncells = [1, 1, 125]\n"
-       << "[physics]\neffects = [\"gas_flow\", \"porosity\", \"gas_energy\", \"particle_energy\", \"interphase_heat\"]\n"
-       << "[gas]\ndensity = 1000.0\nviscosity = 1.0e-3\nheat_capacity = 4187.0\nconductivity = 0.5\ninitial_temperature = 273.0\n"
-       << "[particles]\ndiameter = 3.95e-3\ndensity = 8400.0\nheat_capacity = 385.0\ninitial_temperature = 273.0\n"
-       << "[arrangement]\ntype = \"lattice\"\ncount = 0\nspacing = 4.0e-3\njitter = 0.0\n";
-    for (const char* side : {"x_min", "x_max", "y_min", "y_max"}) fb << "[boundary." << side << "]\ntype = \"periodic\"\n";
-    fb << "[boundary.z_min]\ntype = \"velocity_inlet\"\nvelocity = 0.01\ntemperature = 373.0\n"
-       << "[boundary.z_max]\ntype = \"pressure_outlet\"\n[time]\ndt_gas = 2.0e-3\n";
+    // fixed_bed.toml: frozen particles (no particle_motion: no DEM step, no contact search), gas_flow
+    // through the porosity of the bed, gas_energy, particle_energy and interphase_heat. One 4 mm
+    // column with periodic sides is the paper's 25 x 25 x 125 bed (every column is the same). The
+    // semi-analytic solution (t02) takes the same properties from the scene, the porosity the bed
+    // mapped, and h from the scene's Nusselt closure at the inlet's Re and the gas's Pr.
+    std::cout << "\n2. the paper's fixed bed (" << fixed_bed_file << ")\n";
     WallTimer wfb;
-    CoupledRun bed(fb.str(), "t08 fixed bed");
+    Part bed(fixed_bed_file, cli.sets);
+    const Scene& F = *bed.scene;
+    std::printf("   U = %g m/s, t = %g s\n", F.real("boundary.z_min.velocity"), F.real("time.end"));
     std::cout << bed.pipeline->explain();
-    bed.advance_to(10.0);
+    bed.advance_to(F.real("time.end"));
     const auto& S = bed.sim->state();
-    fixed_bed::FixedBedProblem ref;
+    fixed_bed::FixedBedProblem ref = fixed_bed::problem_from_scene(F);  // every field but the porosity and h
     ref.porosity = S.gas->eps[0];
-    const auto gunn = Registry<closures::NusseltClosure>::instance().create("gunn_1978");
-    ref.h = gunn->Nu(ref.porosity, 1000.0 * 3.95e-3 * 0.01 / 1.0e-3, 1.0e-3 * 4187.0 / 0.5) * 0.5 / 3.95e-3;
+    if (!bed.pipeline->has("heat_production")) ref.heat_production = 0.0;
+    const auto nusselt = Registry<closures::NusseltClosure>::instance().create(F.string("closures.nusselt"));
+    const double mu_f = F.real("gas.viscosity"), k_f = F.real("gas.conductivity");
+    ref.h = nusselt->Nu(ref.porosity, ref.gas_density * ref.diameter * ref.superficial_velocity / mu_f,
+                        mu_f * ref.gas_heat_capacity / k_f) * k_f / ref.diameter;
+    const double T0f = ref.initial_temperature, dTf = ref.inlet_temperature - ref.initial_temperature;
+    const double cell_h = F.reals("domain.size")[2] / S.gas->grid.nz();
     std::vector<double> z, tg, tp, rg, rp;
     double dev = 0.0;
     std::ostringstream csv;
-    csv << "# t08: fixed bed at t = 10 s, theta = (T - 273)/(373 - 273)\nz_m,theta_gas,theta_particles,theta_gas_ref,theta_particles_ref\n";
+    csv << "# t08: fixed bed at t = " << bed.sim->time() << " s, theta = (T - T0)/(T_in - T0)\nz_m,theta_gas,theta_particles,theta_gas_ref,theta_particles_ref\n";
     for (int k = 0; k < S.gas->grid.nz(); ++k) {
       const double zz = S.gas->grid.zc(k);
       const auto r = ref.temperatures(zz, bed.sim->time());
       z.push_back(zz);
-      tg.push_back((S.gas->T[static_cast<std::size_t>(k)] - 273.0) / 100.0);
-      rg.push_back((r.gas - 273.0) / 100.0);
-      rp.push_back((r.particle - 273.0) / 100.0);
+      tg.push_back((S.gas->T[static_cast<std::size_t>(k)] - T0f) / dTf);
+      rg.push_back((r.gas - T0f) / dTf);
+      rp.push_back((r.particle - T0f) / dTf);
     }
     const auto& pb = S.particles->dem->particles();
     tp.assign(z.size(), 0.0);
     for (std::size_t i = 0; i < pb.size(); ++i) {
-      const int k = static_cast<int>(pb.position[i].z / 0.004);
-      tp[static_cast<std::size_t>(k)] = (pb.temperature[i] - 273.0) / 100.0;
+      const int k = static_cast<int>(pb.position[i].z / cell_h);  // one particle per cell
+      tp[static_cast<std::size_t>(k)] = (pb.temperature[i] - T0f) / dTf;
     }
     for (std::size_t k = 0; k < z.size(); ++k) {
       dev = std::max({dev, std::fabs(tg[k] - rg[k]), std::fabs(tp[k] - rp[k])});
@@ -172,11 +211,18 @@ int main(int argc, char** argv) {
     ok = ok && ok2;
 
     // --- 3. a bubbling bed -------------------------------------------------------------------------
-    // The paper's bed with every effect on, 0.02 m wide (9,306 particles) to keep this quick.
-    std::cout << "\n3. bubbling bed (paper H0/W = 0.5, u0 = 0.5 m/s, 0.02 m wide), " << bubbling_time << " s\n";
+    // bubbling.toml: the paper's bed with every effect on, 0.02 m wide (9,306 particles) to keep this
+    // quick. --bubbling-time sets its time.end.
+    std::vector<std::string> own3;
+    if (bubbling_time > 0.0) own3.push_back("time.end=" + num(bubbling_time));
+    Part bub(cli.scene_file, cli.sets, own3);
+    const Scene& Bs = *bub.scene;
+    bubbling_time = Bs.real("time.end");
+    const auto Lb = Bs.reals("domain.size");
+    const double g = std::fabs(Bs.reals("physics.gravity")[2]);
+    std::cout << "\n3. bubbling bed (" << cli.scene_file << ": " << Lb[0] << " m wide, u0 = " << Bs.real("boundary.z_min.velocity")
+              << " m/s), " << bubbling_time << " s\n";
     WallTimer wb;
-    CoupledRun bub(kPaperBubblingScene, "scenes/paper/bubbling_h05_u05.toml",
-                   {"domain.size=[0.02, 0.01, 0.2]", "grid.cells=[8, 4, 80]", "arrangement.count=9306"});
     std::cout << "   " << bub.pipeline->effects().size() << " effects named; DEM sub-steps per gas step: "
               << bub.sim->state().clock.substeps << "\n";
     std::vector<double> t, dp, tpm;
@@ -192,7 +238,7 @@ int main(int argc, char** argv) {
     }
     double mass = 0.0;
     for (double m : B.particles->dem->particles().mass) mass += m;
-    const double w_bed = mass * g / (0.02 * 0.01);
+    const double w_bed = mass * g / (Lb[0] * Lb[1]);
     const auto bal = bub.sim->energy_balance();
     std::printf("   pressure drop at the end %.1f Pa (bed weight %.1f Pa), mean T_p %.3f K, energy residual %.1e, %.1f s wall\n",
                 dp.back(), w_bed, tpm.back(), bal.relative, wb.seconds());
@@ -208,7 +254,7 @@ int main(int argc, char** argv) {
     f1.series.push_back({"Beetstra, trilinear kernel", hs, errs, "linespoints"});
     render_png(f1, output + "/settling_error.png");
     Figure f2;
-    f2.title = "paper Section 3 fixed bed, t = 10 s";
+    f2.title = "paper Section 3 fixed bed, t = " + num(bed.sim->time()).substr(0, 5) + " s";
     f2.xlabel = "z [m]";
     f2.ylabel = "theta = (T - T0)/(T_in - T0)";
     f2.series.push_back({"gas, hotbed", z, tg, "points"});
@@ -227,7 +273,7 @@ int main(int argc, char** argv) {
     // --- run: the verdict --------------------------------------------------------------------------
     std::cout << "\nsettling error at 16 d " << err16 << (ok1 ? " ok" : " FAIL") << "; fixed bed " << dev
               << (ok2 ? " ok" : " FAIL") << "; bubbling energy residual " << bal.relative << (ok3 ? " ok" : " FAIL") << "\n";
-    return check && !ok ? 1 : 0;
+    return cli.check && !ok ? 1 : 0;
   } catch (const hotbed::InputError& e) {
     std::cerr << "t08_coupling: error: " << e.what() << "\n";
     return 2;
