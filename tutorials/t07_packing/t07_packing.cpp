@@ -12,7 +12,7 @@
 //   assume 0.60 (docs/theory.md, erratum 9); this tutorial checks that a poured bed packs so.
 //   Then the settled bed is written as a particle file and a scene that reads it, and read back
 //   through the same code `hotbed run` uses.
-//   Builds on: t06 (one contact). Next: t08 (the coupling: the gas through such a bed).
+//   Builds on: t06 (one contact). Next: t14 and t15 (the bridges), then t08 (the coupling: the gas through such a bed).
 //
 // Sample runs
 //   t07_packing --check                                    3,000 particles, 12 d x 12 d (~5 s of CPU)

@@ -13,7 +13,8 @@
 //    3. a bubbling bed (the paper's H0/W = 0.5, u0 = 0.5 m/s bed, 0.02 m wide to be quick) with
 //       every effect: pressure drop about the bed weight, the bed expanding, and the energy balance
 //       closing.
-//   Builds on: t02 (fixed bed), t04 (gas flow), t05 (gas energy), t06-t07 (DEM).
+//   Builds on: t02 (fixed bed), t04 (gas flow), t05 (gas energy), t06-t07 (DEM), t14 (a particle's energy
+//   alone), t15 (particles to grid).
 //
 // Scenes: one file per part, beside this file: settling.toml, fixed_bed.toml, bubbling.toml (the
 // last builds on scenes/paper/bubbling_h05_u05.toml). The command line is that of the other
