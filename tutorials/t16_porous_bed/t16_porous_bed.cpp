@@ -21,10 +21,9 @@
 //   then t08 (the coupling, moving particles).
 //
 // Sample runs
-//   t16_porous_bed                                   the whole tutorial (about 15 s)
+//   t16_porous_bed                                   the whole tutorial (about 5 s of CPU)
 //   t16_porous_bed --check                           what CTest runs: the same, exit 1 on a failed check
 //   t16_porous_bed --set closures.drag=\"di_felice_1994\"   another law in place of the scene's Beetstra
-//   t16_porous_bed --set arrangement.spacing=1.05e-3       a looser lattice start (eps = 0.554)
 //   t16_porous_bed --voidages 0.36,0.40,0.45,0.50          the u_mf(eps) points to simulate
 //
 // Equations (model A, paper Eqs. 1-4, frozen particles, no gravity on the gas)
@@ -248,8 +247,16 @@ struct Ramp {
 };
 
 Ramp free_ramp(const std::string& file, const std::vector<std::string>& sets, double umax, double ramp) {
+  // Twice the column's height, cells of the same size: room for the bed to expand (in a column 5
+  // particles wide it rises as a plug, and the 10 mm above the frozen bed are gone by 0.59 m/s).
+  const Scene probe = Scene::from_file(file, sets);
+  const auto size = probe.reals("domain.size");
+  const auto cells = probe.integers("grid.cells");
+  const std::string taller = "domain.size=[" + num(size[0]) + ", " + num(size[1]) + ", " + num(2 * size[2]) + "]",
+                    finer = "grid.cells=[" + std::to_string(cells[0]) + ", " + std::to_string(cells[1]) + ", " +
+                            std::to_string(2 * cells[2]) + "]";
   const Scene scene = Scene::from_file(
-      file, with({"physics.effects=[\"gas_flow\", \"gravity\", \"porosity\", \"drag\", \"pressure_gradient_force\", "
+      file, with({taller, finer, "physics.effects=[\"gas_flow\", \"gravity\", \"porosity\", \"drag\", \"pressure_gradient_force\", "
                   "\"particle_motion\", \"contacts\", \"rotation\"]",
                   "arrangement.jitter=2.0e-6", "walls.friction=0.0", "boundary.z_min.velocity=" + num(umax),
                   "boundary.z_min.ramp_time=" + num(ramp), "time.end=" + num(ramp), "time.dt_dem=1.0e-5"},
@@ -537,10 +544,10 @@ int main(int argc, char** argv) {
     // 5. The lattices map their nominal voidage: 1e-9; the runs are steady: the gradient moved by
     //    less than 1e-8 over their last 10 steps (the pressure solver's floor: measured 3e-10).
     // 6. The free bed (unless --ramp-time 0): its fixed branch within 3 % of the still bed's law
-    //    (measured 1.3-1.8 %: the kernel smears the bed's bottom and top layers over their cells,
+    //    (measured 1.4-2.1 %: the kernel smears the bed's bottom and top layers over their cells,
     //    which the law x H leaves out; the frozen bed's whole pressure drop is 1.2 % above it too),
     //    the lift within 3 % of the law's u_mf at the settled voidage, the plateau within 5 % of the
-    //    bed weight (a bed 5 particles wide slugs: its pressure drop swings as the slugs pass).
+    //    bed weight (a bed 5 particles wide rises as a plug and breaks: its pressure drop swings).
     const double e_paper = umf_poured / 0.262 - 1.0;
     const bool c1 = worst_ergun <= 1e-6, c2 = worst_law <= 1e-6, c3 = worst_umf_ergun <= 1e-6, c4 = std::fabs(e_paper) <= 0.01,
                c5 = worst_eps <= 1e-9 && worst_steady <= 1e-8,

@@ -192,6 +192,7 @@ struct BedRun {
   double dt_gas = 0.0;
   bool allow_unstable = false;
   std::string refused;          ///< the refusal's message; empty: it ran
+  bool before_run = false;      ///< refused by the scene check or the Simulation's build, before any step
   std::string limit_name;       ///< the tightest enforced gas-step limit and its margin (--explain)
   double margin = NAN;
   double ratio = NAN, voidage = NAN, cpu = NAN, gas_s = 0.0, dem_s = 0.0, simulated = 0.0;
@@ -239,6 +240,7 @@ BedRun bed_run(const std::string& file, const std::vector<std::string>& sets, lo
     if (out.refused.empty()) out.ratio = sum / count, out.voidage = eps / count;
   } catch (const InputError& e) {  // refused before the first step
     out.refused = e.what();
+    out.before_run = true;
   }
   out.cpu = cpu_seconds() - c0;
   return out;
@@ -320,17 +322,19 @@ int main(int argc, char** argv) {
     // step, the actual flow against its convective and viscous limits combined, so a bubble that
     // speeds the gas up can stop a run that started well. The program adds the first n past the
     // estimate (refused) and twice that with time.allow_unstable_dt = true: what the check prevents.
-    std::printf("\n     n   dt_gas [s]   tightest gas limit  margin  (dp-col)/weight  bed voidage  CPU [s]  gas [s]  DEM [s]\n");
+    std::printf("\n     n   dt_gas [s]   tightest gas limit  margin  (dp-col)/weight  bed voidage  CPU [s]  wall [s]: gas   DEM\n");
     std::vector<BedRun> bed;
     auto print = [](const BedRun& b) {
       if (b.refused.empty())
-        std::printf("  %4ld   %.2e     %-18s  %6.3f   %.4f           %.4f       %6.2f   %5.2f    %5.2f%s\n", b.n, b.dt_gas,
+        std::printf("  %4ld   %.2e     %-18s  %6.3f   %.4f           %.4f       %6.2f          %5.2f  %5.2f%s\n", b.n, b.dt_gas,
                     b.limit_name.c_str(), b.margin, b.ratio, b.voidage, b.cpu, b.gas_s, b.dem_s,
                     b.allow_unstable ? "  (allow_unstable_dt)" : "");
       else
-        std::printf("  %4ld   %.2e     %-18s  %6.3f   %s at t = %.4f s%s:\n         %s\n", b.n, b.dt_gas, b.limit_name.c_str(),
-                    b.margin, b.simulated > 0 ? "stopped" : "refused", b.simulated, b.allow_unstable ? " (allow_unstable_dt)" : "",
-                    headline(b.refused, 160).c_str());
+        std::printf("  %4ld   %.2e     %-18s  %6.3f   %s%s:\n         %s\n", b.n, b.dt_gas, b.limit_name.c_str(), b.margin,
+                    b.before_run ? "refused before the run"
+                    : b.simulated > 0 ? ("stopped at t = " + std::to_string(b.simulated).substr(0, 6) + " s").c_str()
+                                      : "refused at the first step",
+                    b.allow_unstable ? " (allow_unstable_dt)" : "", headline(b.refused, 160).c_str());
     };
     for (long n : bed_n) {
       bed.push_back(bed_run(cli.scene_file, cli.sets, n, dt_dem, false));
