@@ -243,7 +243,7 @@ struct Ramp {
   std::vector<double> H;       ///< bed height: the highest particle top [m]
   double weight = 0.0;         ///< N m_p g / A [Pa]
   double solid = 0.0;          ///< N V_p / A: the particles' volume per cross-section [m]
-  double cpu_wall = 0.0;       ///< s
+  double wall_s = 0.0;         ///< wall time of the run [s]
 };
 
 Ramp free_ramp(const std::string& file, const std::vector<std::string>& sets, double umax, double ramp) {
@@ -281,7 +281,7 @@ Ramp free_ramp(const std::string& file, const std::vector<std::string>& sets, do
     r.dp.push_back(sim::pressure_drop(s) - sim::gas_column_weight(s));
     r.H.push_back(top);
   }
-  r.cpu_wall = wt.seconds();
+  r.wall_s = wt.seconds();
   return r;
 }
 
@@ -300,8 +300,9 @@ int main(int argc, char** argv) {
     double poured = 0.40, ramp_velocity = 0.6, ramp_time = 0.6;
     tutorials::add_scene_options(app, cli, T16_SCENE_FILE,
                                  "exit 1 unless the Ergun runs meet Ergun's equation within 1e-6 and their u_mf its "
-                                 "root within 1e-6, the Beetstra runs their law within 1e-6, and Ergun's u_mf at "
-                                 "eps 0.40 is the paper's 0.262 m/s within 1 %");
+                                 "root within 1e-6, every run its law within 1e-6, Ergun's u_mf at eps 0.40 is the "
+                                 "paper's 0.262 m/s within 1 %, and the free bed follows the still bed's law within 3 %, "
+                                 "lifts within 3 % of its u_mf and levels off within 5 % of its weight");
     app.add_option("--velocities", velocities, "superficial velocities of the curves [m/s]")->delimiter(',');
     app.add_option("--voidages", voidages, "voidages of the u_mf(eps) runs (bcc lattices, >= 0.33) [-]")->delimiter(',');
     app.add_option("--poured-eps", poured, "voidage of the dense bed of the second curve (the paper's poured bed) [-]")
@@ -559,11 +560,14 @@ int main(int argc, char** argv) {
                 eps_lat, ergun_umf(m, eps_lat), umf_lattice, umf_poured, wall.seconds(), output.c_str());
     std::printf("check: Ergun runs vs Ergun's equation %.1e (<= 1e-6) %s; runs vs their law %.1e (<= 1e-6) %s; simulated "
                 "u_mf vs Ergun's root %.1e (<= 1e-6) %s;\n       Ergun's u_mf at eps 0.40 vs 0.262 m/s %+.2f %% (<= 1 %%) %s; "
-                "voidage %.1e (<= 1e-9), steadiness %.1e (<= 1e-8) %s;\n       free bed: fixed branch %.2f %% (<= 3 %%), "
-                "lift %+.2f %% (<= 3 %%), plateau %+.2f %% (<= 5 %%) %s\n",
+                "voidage %.1e (<= 1e-9), steadiness %.1e (<= 1e-8) %s;\n",
                 worst_ergun, c1 ? "ok" : "FAIL", worst_law, c2 ? "ok" : "FAIL", worst_umf_ergun, c3 ? "ok" : "FAIL",
-                100.0 * e_paper, c4 ? "ok" : "FAIL", worst_eps, worst_steady, c5 ? "ok" : "FAIL", 100 * e_branch, 100 * e_lift,
-                100 * e_plateau, ramp_time <= 0.0 ? "skipped" : c6 ? "ok" : "FAIL");
+                100.0 * e_paper, c4 ? "ok" : "FAIL", worst_eps, worst_steady, c5 ? "ok" : "FAIL");
+    if (ramp_time > 0.0)
+      std::printf("       free bed: fixed branch %.2f %% (<= 3 %%), lift %+.2f %% (<= 3 %%), plateau %+.2f %% (<= 5 %%) %s\n",
+                  100 * e_branch, 100 * e_lift, 100 * e_plateau, c6 ? "ok" : "FAIL");
+    else
+      std::printf("       free bed: skipped (--ramp-time 0)\n");
     return cli.check && !ok ? 1 : 0;
   } catch (const InputError& e) {
     std::cerr << "t16_porous_bed: error: " << e.what() << "\n";
