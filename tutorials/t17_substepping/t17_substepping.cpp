@@ -68,7 +68,9 @@ using namespace hotbed;
 namespace {
 
 // The CPU time of this process [s]: the cost measure of a machine shared with other jobs (the
-// wall time depends on them). One thread: export HOTBED_THREADS=1 to compare like with like.
+// wall time depends on them). One thread: export HOTBED_THREADS=1 to compare like with like. A
+// run's cost is the CPU time of building its Simulation and of its steps: the tutorial's own
+// diagnostics between the steps (pressure drop, bed voidage, the reference solution) are left out.
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 std::string num(double x) {
@@ -132,11 +134,12 @@ struct Settling {
 Settling settle(const std::string& file, const std::vector<std::string>& sets, long n, double t_start) {
   Settling out;
   out.n = n;
-  const double c0 = cpu_seconds();
   const Scene probe = Scene::from_file(file, sets);
   const double dt_dem = probe.real("time.dt_dem");
   out.dt_gas = n * dt_dem;
+  double c0 = cpu_seconds();
   Run r = set_up(file, with(sets, {"time.dt_gas=" + num(out.dt_gas), whole_end(probe.real("time.end"), out.dt_gas)}));
+  out.cpu = cpu_seconds() - c0;
   const Scene& s = *r.scene;
   const double d = s.real("particles.diameter"), rho_p = s.real("particles.density"), rho_f = s.real("gas.density"),
                mu = s.real("gas.viscosity"), g = std::fabs(s.reals("physics.gravity")[2]);
@@ -149,7 +152,9 @@ Settling settle(const std::string& file, const std::vector<std::string>& sets, l
   double sv = 0.0, se = 0.0, eps0 = NAN;
   long count = 0;
   while (r.sim->time() < end - 0.5 * r.sim->dt()) {
+    c0 = cpu_seconds();
     r.sim->step();
+    out.cpu += cpu_seconds() - c0;
     if (std::isnan(eps0)) eps0 = st.x.eps[0];
     if (r.sim->time() <= t_start + 1e-12) {
       out.t.push_back(r.sim->time());
@@ -158,7 +163,6 @@ Settling settle(const std::string& file, const std::vector<std::string>& sets, l
       sv += -ps.velocity[0].z, se += st.x.eps[0], ++count;
     }
   }
-  out.cpu = cpu_seconds() - c0;
   out.v_terminal = sv / count;
   out.v_law = hotbed::verification::coupling_cases::terminal_slip(s.string("closures.drag"), weight, d, mu, rho_f, se / count);
   out.e_terminal = out.v_terminal / out.v_law - 1.0;
@@ -195,7 +199,8 @@ struct BedRun {
   bool before_run = false;      ///< refused by the scene check or the Simulation's build, before any step
   std::string limit_name;       ///< the tightest enforced gas-step limit and its margin (--explain)
   double margin = NAN;
-  double ratio = NAN, voidage = NAN, cpu = NAN, gas_s = 0.0, dem_s = 0.0, simulated = 0.0;
+  double ratio = NAN, voidage = NAN, cpu = NAN, simulated = 0.0;
+  double gas_s = 0.0, dem_s = 0.0, coupling_s = 0.0;  ///< wall [s]: gas flow, DEM sub-steps, every other stage
 };
 
 BedRun bed_run(const std::string& file, const std::vector<std::string>& sets, long n, double dt_dem, bool allow_unstable) {
@@ -203,12 +208,14 @@ BedRun bed_run(const std::string& file, const std::vector<std::string>& sets, lo
   out.n = n;
   out.dt_gas = n * dt_dem;
   out.allow_unstable = allow_unstable;
-  const double c0 = cpu_seconds();
   std::vector<std::string> mine{"time.dt_gas=" + num(out.dt_gas),
                                 whole_end(Scene::from_file(file, sets).real("time.end"), out.dt_gas)};
   if (allow_unstable) mine.push_back("time.allow_unstable_dt=true");
+  double c0 = cpu_seconds();
+  out.cpu = 0.0;
   try {
     Run r = set_up(file, with(sets, mine));
+    out.cpu += cpu_seconds() - c0;
     const sim::StabilityLimit lim = tightest_gas_limit(r);
     out.limit_name = lim.name;
     out.margin = lim.margin;
@@ -223,7 +230,9 @@ BedRun bed_run(const std::string& file, const std::vector<std::string>& sets, lo
     long count = 0;
     try {
       while (r.sim->time() < end - 0.5 * r.sim->dt()) {
+        c0 = cpu_seconds();
         r.sim->step();
+        out.cpu += cpu_seconds() - c0;
         out.simulated = r.sim->time();
         if (r.sim->time() < window[0] - 1e-12 || r.sim->time() > window[1] + 1e-12) continue;
         sum += (sim::pressure_drop(st) - sim::gas_column_weight(st)) / w_bed;
@@ -231,18 +240,23 @@ BedRun bed_run(const std::string& file, const std::vector<std::string>& sets, lo
         ++count;
       }
     } catch (const Error& e) {  // refused or stopped at a step: keep how far it got
+      out.cpu += cpu_seconds() - c0;
       out.refused = e.what();
     }
-    for (const auto& [effect, stages] : r.sim->stage_seconds()) {
-      if (effect == "gas_flow") out.gas_s += stages[static_cast<int>(sim::Stage::gas_flow)];
-      if (effect == "particle_motion") out.dem_s += stages[static_cast<int>(sim::Stage::dem_substeps)];
-    }
+    // The wall time per stage: the gas flow, the DEM sub-steps, and the rest, once per gas step
+    // (mapping the particles onto the grid, the drag sources, the coupling forces).
+    for (const auto& [effect, stages] : r.sim->stage_seconds())
+      for (int k = 0; k < sim::kStageCount; ++k) {
+        if (effect == "gas_flow" && k == static_cast<int>(sim::Stage::gas_flow)) out.gas_s += stages[k];
+        else if (k == static_cast<int>(sim::Stage::dem_substeps)) out.dem_s += stages[k];
+        else out.coupling_s += stages[k];
+      }
     if (out.refused.empty()) out.ratio = sum / count, out.voidage = eps / count;
   } catch (const InputError& e) {  // refused before the first step
+    out.cpu += cpu_seconds() - c0;
     out.refused = e.what();
     out.before_run = true;
   }
-  out.cpu = cpu_seconds() - c0;
   return out;
 }
 
@@ -322,12 +336,13 @@ int main(int argc, char** argv) {
     // step, the actual flow against its convective and viscous limits combined, so a bubble that
     // speeds the gas up can stop a run that started well. The program adds the first n past the
     // estimate (refused) and twice that with time.allow_unstable_dt = true: what the check prevents.
-    std::printf("\n     n   dt_gas [s]   tightest gas limit  margin  (dp-col)/weight  bed voidage  CPU [s]  wall [s]: gas   DEM\n");
+    std::printf("\n     n   dt_gas [s]   tightest gas limit  margin  (dp-col)/weight  bed voidage  CPU [s]  wall [s]: gas   DEM  "
+                "coupling\n");
     std::vector<BedRun> bed;
     auto print = [](const BedRun& b) {
       if (b.refused.empty())
-        std::printf("  %4ld   %.2e     %-18s  %6.3f   %.4f           %.4f       %6.2f          %5.2f  %5.2f%s\n", b.n, b.dt_gas,
-                    b.limit_name.c_str(), b.margin, b.ratio, b.voidage, b.cpu, b.gas_s, b.dem_s,
+        std::printf("  %4ld   %.2e     %-18s  %6.3f   %.4f           %.4f       %6.2f          %5.2f  %5.2f  %5.2f%s\n", b.n,
+                    b.dt_gas, b.limit_name.c_str(), b.margin, b.ratio, b.voidage, b.cpu, b.gas_s, b.dem_s, b.coupling_s,
                     b.allow_unstable ? "  (allow_unstable_dt)" : "");
       else
         std::printf("  %4ld   %.2e     %-18s  %6.3f   %s%s:\n         %s\n", b.n, b.dt_gas, b.limit_name.c_str(), b.margin,
