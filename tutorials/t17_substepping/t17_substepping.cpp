@@ -18,13 +18,15 @@
 //       time tau_p = m / c;
 //    2. a small bubbling bed of the paper's particles (2,326, contacts on): the pressure drop
 //       against the weight of the bed (an independent value: the particle count and the box), the
-//       CPU time of the gas and of the DEM, and the limits as `hotbed run --explain` prints them
-//       (sim::stability_limits): the largest n the gas CFL in the bed allows, the n it refuses, what
-//       time.allow_unstable_dt = true then does, and the DEM step the Rayleigh limit refuses.
+//       CPU time of the run and the wall time of the gas, the DEM and the coupling stages, and the
+//       limits as `hotbed run --explain` prints them (sim::stability_limits): the largest n its
+//       estimate of the gas CFL in the bed allows, the runs the gas solver's own every-step check
+//       stops or refuses, what time.allow_unstable_dt = true then does, and the DEM step the
+//       Rayleigh limit refuses.
 //   Builds on: t04 (the gas step), t06 (the DEM step), t16 (drag in a bed). Next: t08 (the coupling).
 //
 // Sample runs
-//   t17_substepping                                     both parts (about a minute of CPU)
+//   t17_substepping                                     both parts (about 20 s of CPU)
 //   t17_substepping --check                             what CTest runs: the same, exit 1 on a failed check
 //   t17_substepping --set boundary.z_min.velocity=0.7   more gas through the bed: the CFL refuses a smaller n
 //   t17_substepping --bed-substeps 10,20,40             fewer bed runs
