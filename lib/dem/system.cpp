@@ -14,6 +14,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 #include "lib/core/error.h"
 #include "lib/dem/contact.h"
@@ -185,17 +186,38 @@ class DemEngine {
   // scratch of the cell grid
   std::vector<std::uint32_t> cell_of, cell_start, cell_items;
   // Derived from the list (index_lists(): after each build and on restore): the row i of every
-  // slot, and per particle j the slots (i, j) by ascending i (the transposed list the threaded
-  // force sum reads, so that every particle sums its forces in the serial order).
-  std::vector<std::uint32_t> nb_row, tr_start, tr_k;
+  // slot.
+  std::vector<std::uint32_t> nb_row;
   // Centre and radius packed, refreshed at every force evaluation: one 32-byte load per neighbour.
   struct alignas(32) PackedXR {
     double x, y, z, r;
   };
   std::vector<PackedXR> xr;
-  // Per-slot results of the last evaluation (threaded sums only): force on i, and the torque
-  // parts c_i (en x F_t), c_j (en x F_t).
-  std::vector<Vec3> slot_f, slot_ti, slot_tj;
+  // Threaded force sums: the contacts of each thread whose particle j belongs to a later thread
+  // (force on i and the torque part c_j (en x F_t) on j), added after the parallel loop.
+  struct Spill {
+    std::uint32_t j;
+    Vec3 f, tj;
+  };
+  std::vector<std::vector<Spill>> spills;
+  // Thread t owns the particles [own[t], own[t + 1]) in every threaded loop of a step (packing,
+  // forces, walls, both integration halves), so each core keeps working on the same data:
+  // runs of rows with about equal numbers of list slots (set_ownership, after each list build).
+  std::vector<std::uint32_t> own;
+  long own_stamp = -1;  // the list build (builds) own was set for
+  void set_ownership(int nt);
+  void ensure_ownership(int nt) {
+    if (own.size() != static_cast<std::size_t>(nt) + 1 || own.back() != ps.size() || own_stamp != builds) {
+      set_ownership(nt);
+      own_stamp = builds;
+    }
+  }
+  template <class Body>
+  void for_owned(int nt, Body&& body) {
+    for_ranges(static_cast<std::size_t>(nt), nt, [&](std::size_t, std::size_t, int th) {
+      body(std::size_t{own[static_cast<std::size_t>(th)]}, std::size_t{own[static_cast<std::size_t>(th) + 1]}, th);
+    });
+  }
   std::vector<std::shared_ptr<ContactBatch>> batches;  // scratch of each thread (a copy may share it)
 
   void refresh_derived();
@@ -460,17 +482,9 @@ void DemEngine::index_lists() {
   const std::size_t n = ps.size();
   const std::size_t nslot = nb_j.size();
   nb_row.resize(nslot);
-  tr_start.assign(n + 1, 0);
-  tr_k.resize(nslot);
   if (nb_start.size() != n + 1) return;  // no list yet
   for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = nb_start[i]; k < nb_start[i + 1]; ++k) {
-      nb_row[k] = static_cast<std::uint32_t>(i);
-      ++tr_start[nb_j[k] + 1];
-    }
-  for (std::size_t i = 0; i < n; ++i) tr_start[i + 1] += tr_start[i];
-  std::vector<std::uint32_t> fill(tr_start.begin(), tr_start.end() - 1);
-  for (std::size_t k = 0; k < nslot; ++k) tr_k[fill[nb_j[k]]++] = static_cast<std::uint32_t>(k);  // ascending i
+    for (std::uint32_t k = nb_start[i]; k < nb_start[i + 1]; ++k) nb_row[k] = static_cast<std::uint32_t>(i);
 }
 
 // ---- forces ------------------------------------------------------------------------------------
@@ -480,10 +494,10 @@ void DemEngine::index_lists() {
 //   2. compaction: the slots in contact, in order, and the history of contacts that ended cleared;
 //   3. the inputs of those contacts copied into a structure of arrays (ContactBatch), the kernel
 //      over it (one loop the compiler turns into SIMD code), and the history copied back;
-//   4. the results summed: serially straight into the particles (f_i += F, f_j -= F, as a row
-//      loop would), or, with threads, stored per slot and summed per particle afterwards over its
-//      row and its transposed slots in the same order, so that every thread count gives the
-//      same bits.
+//   4. the results summed straight into the particles (f_i += F, f_j -= F, as a row loop
+//      would); with threads, each thread owns a run of rows and records the few contacts whose j
+//      belongs to a later thread, added after the loop in thread order (pair_forces). One thread
+//      count always gives the same bits; different counts differ in the order of those additions.
 namespace {
 constexpr std::size_t kBlock = 256;
 constexpr std::size_t kParallelMin = 2048;  // fewer particles: one thread (no fork overhead)
@@ -608,105 +622,102 @@ std::size_t DemEngine::pair_block(const Law& law, ContactBatch& b, std::size_t k
   return nc;
 }
 
+void DemEngine::set_ownership(int nt) {
+  const std::size_t n = ps.size(), T = static_cast<std::size_t>(nt);
+  own.assign(T + 1, 0);
+  own[T] = static_cast<std::uint32_t>(n);
+  const bool listed = par.contacts && nb_start.size() == n + 1 && !nb_j.empty();
+  for (std::size_t t = 1; t < T; ++t) {
+    std::uint32_t r = static_cast<std::uint32_t>(n * t / T);  // no list: equal runs of particles
+    if (listed) {
+      const std::size_t target = nb_j.size() * t / T;
+      const auto it = std::upper_bound(nb_start.begin(), nb_start.end(), static_cast<std::uint32_t>(target));
+      r = static_cast<std::uint32_t>(std::max<std::ptrdiff_t>(0, (it - nb_start.begin()) - 1));
+    }
+    own[t] = std::min(static_cast<std::uint32_t>(n), std::max(own[t - 1], r));
+  }
+}
+
 template <class Law, bool kSingleClass>
 void DemEngine::pair_forces(const Law& law) {
   const std::size_t n = ps.size();
-  const std::size_t nslot = nb_j.size();
   xr.resize(n);
   const int nt = n >= kParallelMin ? thread_count() : 1;
-  const std::size_t nblock = (nslot + kBlock - 1) / kBlock;
   long contacts_t[64] = {};
   std::vector<std::vector<OverRecord>> overs_t(static_cast<std::size_t>(nt));
   if (batches.size() < static_cast<std::size_t>(nt)) batches.resize(static_cast<std::size_t>(nt));
   for (auto& p : batches)
     if (!p) p = std::make_shared<ContactBatch>();
-  if (nt > 1) {
-    slot_f.resize(nslot);
-    slot_ti.resize(nslot);
-    slot_tj.resize(nslot);
-  }
+  if (spills.size() < static_cast<std::size_t>(nt)) spills.resize(static_cast<std::size_t>(nt));
   const Vec3* __restrict x = ps.position.data();
   PackedXR* __restrict P = xr.data();
   const double* __restrict R = radius.data();
-  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
+  for_owned(nt, [&](std::size_t i0, std::size_t i1, int) {
     for (std::size_t i = i0; i < i1; ++i) P[i] = PackedXR{x[i].x, x[i].y, x[i].z, R[i]};
   });
-  // Each thread takes one contiguous run of blocks, so the threads' records joined in thread
-  // order are in list order.
-  for_ranges(nblock, nt, [&](std::size_t q0, std::size_t q1, int th) {
+  // Thread t takes the rows it owns, [own[t], own[t + 1]) (about nslot / nt slots), and adds
+  // f_i (its rows) and f_j for j among its rows straight into them, as the serial loop does. A
+  // contact whose j lies beyond its rows (near the end of its run, the rows being spatially
+  // sorted) is recorded and added after the loop, thread by thread in list order. With one thread
+  // that is the serial loop itself.
+  for_ranges(static_cast<std::size_t>(nt), nt, [&](std::size_t, std::size_t, int th) {
     ContactBatch& bt = *batches[static_cast<std::size_t>(th)];
     std::vector<OverRecord>& mine = overs_t[static_cast<std::size_t>(th)];
+    std::vector<Spill>& spill = spills[static_cast<std::size_t>(th)];
+    spill.clear();
     long ncontact = 0;
     const std::uint32_t* __restrict row = nb_row.data();
     const std::uint32_t* __restrict nbj = nb_j.data();
     Vec3* __restrict f = ps.force.data();
     Vec3* __restrict t = ps.torque.data();
-    std::uint32_t cur = 0;  // serial sums: the row being summed and its sum so far
+    const std::uint32_t r0 = own[static_cast<std::size_t>(th)], r1 = own[static_cast<std::size_t>(th) + 1];
+    const std::size_t s0 = n > 0 ? nb_start[r0] : 0, s1 = n > 0 ? nb_start[r1] : 0;
+    std::uint32_t cur = r0;  // the row being summed and its sum so far
     Vec3 fi{}, ti{};
-    for (std::size_t q = q0; q < q1; ++q) {
-      const std::size_t k0 = q * kBlock, k1 = std::min(nslot, k0 + kBlock);
-      const std::size_t nc = pair_block<Law, kSingleClass>(law, bt, k0, k1, mine);
-      ncontact += static_cast<long>(nc);
-      if (nt > 1) {  // per slot; summed per particle below
+    // The last run (all of it with one thread) has no later thread to spill to: its loop is the
+    // serial one, without the test.
+    auto sweep = [&](auto spilling) {
+      for (std::size_t k0 = s0; k0 < s1; k0 += kBlock) {
+        const std::size_t k1 = std::min(s1, k0 + kBlock);
+        const std::size_t nc = pair_block<Law, kSingleClass>(law, bt, k0, k1, mine);
+        ncontact += static_cast<long>(nc);
+        // Row by row as the loop over i would: the row's own sum is added to f_i when the row ends.
         for (std::size_t c = 0; c < nc; ++c) {
-          const std::uint32_t k = bt.slot[c];
-          slot_f[k] = Vec3{bt.fx[c], bt.fy[c], bt.fz[c]};
-          slot_ti[k] = Vec3{bt.tix[c], bt.tiy[c], bt.tiz[c]};
-          slot_tj[k] = Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]};
+          const std::uint32_t k = bt.slot[c], i = row[k], j = nbj[k];
+          if (i != cur) {
+            f[cur] += fi;
+            t[cur] += ti;
+            fi = ti = Vec3{};
+            cur = i;
+          }
+          const Vec3 F{bt.fx[c], bt.fy[c], bt.fz[c]};
+          fi += F;
+          ti -= Vec3{bt.tix[c], bt.tiy[c], bt.tiz[c]};
+          if (decltype(spilling)::value && j >= r1) {
+            spill.push_back({j, F, Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]}});
+          } else {
+            f[j] -= F;
+            t[j] -= Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]};
+          }
         }
-        continue;
       }
-      // Row by row as the loop over i would: the row's own sum is added to f_i when the row ends.
-      for (std::size_t c = 0; c < nc; ++c) {
-        const std::uint32_t k = bt.slot[c], i = row[k], j = nbj[k];
-        if (i != cur) {
-          f[cur] += fi;
-          t[cur] += ti;
-          fi = ti = Vec3{};
-          cur = i;
-        }
-        const Vec3 F{bt.fx[c], bt.fy[c], bt.fz[c]};
-        fi += F;
-        f[j] -= F;
-        ti -= Vec3{bt.tix[c], bt.tiy[c], bt.tiz[c]};
-        t[j] -= Vec3{bt.tjx[c], bt.tjy[c], bt.tjz[c]};
-      }
-    }
-    if (nt == 1 && n > 0) {
+    };
+    if (r1 == n) sweep(std::false_type{});
+    else sweep(std::true_type{});
+    if (r0 < r1) {
       f[cur] += fi;
       t[cur] += ti;
     }
     contacts_t[th] = ncontact;
   });
-  if (nt > 1) {
-    const std::uint32_t* __restrict start = nb_start.data();
-    const std::uint32_t* __restrict ts = tr_start.data();
-    const std::uint32_t* __restrict tk = tr_k.data();
-    const std::uint8_t* __restrict touch = nb_touch.data();
-    const Vec3* __restrict sf = slot_f.data();
-    const Vec3* __restrict sti = slot_ti.data();
-    const Vec3* __restrict stj = slot_tj.data();
+  {
     Vec3* __restrict f = ps.force.data();
     Vec3* __restrict t = ps.torque.data();
-    for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
-      for (std::size_t i = i0; i < i1; ++i) {
-        Vec3 fs{}, tsum{};  // f_i before the row of i: minus the forces of rows i' < i, in order
-        for (std::uint32_t q = ts[i]; q < ts[i + 1]; ++q) {
-          const std::uint32_t k = tk[q];
-          if (!touch[k]) continue;
-          fs -= sf[k];
-          tsum -= stj[k];
-        }
-        Vec3 fi{}, ti{};
-        for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-          if (!touch[k]) continue;
-          fi += sf[k];
-          ti -= sti[k];
-        }
-        f[i] = fs + fi;
-        t[i] = tsum + ti;
+    for (int th = 0; th < nt; ++th)
+      for (const Spill& sp : spills[static_cast<std::size_t>(th)]) {
+        f[sp.j] -= sp.f;
+        t[sp.j] -= sp.tj;
       }
-    });
   }
   long contacts = 0;
   std::vector<OverRecord> overs;
@@ -758,7 +769,15 @@ void DemEngine::wall_forces(const Law& law) {
     const std::uint32_t q0 = wall_start[wl], q1 = wall_start[wl + 1];
     // a particle is a candidate of a wall once: the threads touch distinct particles
     long contacts_t[64] = {}, over_t[64] = {};
-    for_ranges(q1 - q0, q1 - q0 >= kParallelMin / 4 ? nt : 1, [&](std::size_t a, std::size_t b, int th) {
+    // The candidates are in ascending particle order: each thread takes those it owns.
+    const int ntw = q1 - q0 >= kParallelMin / 4 ? nt : 1;
+    for_ranges(static_cast<std::size_t>(ntw), ntw, [&](std::size_t, std::size_t, int th) {
+      std::size_t a = 0, b = q1 - q0;
+      if (ntw > 1) {
+        const auto lo = wall_i.begin() + q0, hi = wall_i.begin() + q1;
+        a = static_cast<std::size_t>(std::lower_bound(lo, hi, own[static_cast<std::size_t>(th)]) - lo);
+        b = static_cast<std::size_t>(std::lower_bound(lo, hi, own[static_cast<std::size_t>(th) + 1]) - lo);
+      }
       const Vec3* __restrict x = ps.position.data();
       const Vec3* __restrict v = ps.velocity.data();
       const Vec3* __restrict w = ps.angular_velocity.data();
@@ -811,14 +830,26 @@ void DemEngine::wall_forces(const Law& law) {
 }
 
 void DemEngine::compute_forces() {
-  std::fill(ps.force.begin(), ps.force.end(), Vec3{});
-  std::fill(ps.torque.begin(), ps.torque.end(), Vec3{});
+  if (par.contacts && !lists_valid) build_lists();
+  const std::size_t n = ps.size();
+  const int nt = n >= kParallelMin ? thread_count() : 1;
+  ensure_ownership(nt);
+  Vec3* __restrict f = ps.force.data();
+  Vec3* __restrict tq = ps.torque.data();
+  if (nt == 1) {
+    std::fill(ps.force.begin(), ps.force.end(), Vec3{});
+    std::fill(ps.torque.begin(), ps.torque.end(), Vec3{});
+  } else {
+    for_owned(nt, [&](std::size_t i0, std::size_t i1, int) {
+      std::fill(f + i0, f + i1, Vec3{});
+      std::fill(tq + i0, tq + i1, Vec3{});
+    });
+  }
   if (!par.contacts) {  // effect `contacts` not named: no neighbour search, no contact forces
     for (auto& hook : hooks) hook(ps, time);
     forces_valid = true;
     return;
   }
-  if (!lists_valid) build_lists();
   ++contact_evals;
   if (par.model == ContactModel::hertz_mindlin) {
     const HertzLaw law;
@@ -874,7 +905,8 @@ void DemEngine::kick_drift() {
   const double* __restrict iI = inv_inertia.data();
   const int nt = n >= kParallelMin ? thread_count() : 1;
   double md2_t[64];  // per thread; max is exact, so the order of joining does not matter
-  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int th) {
+  ensure_ownership(nt);
+  for_owned(nt, [&](std::size_t i0, std::size_t i1, int th) {
     double md2 = 0.0;
     for (std::size_t i = i0; i < i1; ++i) {
       if (flags[i] & kFrozen) continue;
@@ -903,7 +935,8 @@ void DemEngine::finish_kick() {
   const double* __restrict im = inv_mass.data();
   const double* __restrict iI = inv_inertia.data();
   const int nt = n >= kParallelMin ? thread_count() : 1;
-  for_ranges(n, nt, [&](std::size_t i0, std::size_t i1, int) {
+  ensure_ownership(nt);
+  for_owned(nt, [&](std::size_t i0, std::size_t i1, int) {
     for (std::size_t i = i0; i < i1; ++i) {
       if (flags[i] & kFrozen) continue;
       if constexpr (kExternal) v[i] += hdt * (im[i] * (f[i] + fe[i]) + g);

@@ -1,13 +1,14 @@
 // DEM threads (docs/performance.md, "Threads and determinism"): the same bed with the same thread
-// count gives the same bits, and so do different thread counts, because every particle sums its
-// contact forces in one fixed order (its transposed slots by ascending row, then its own row)
-// whatever the threads. A bed of 3,000 particles (above the size below which the DEM runs on one
-// thread), random velocities, 2 particle classes or 1, both contact laws, list rebuilds and
-// spatial sorts within the run.
+// count gives the same bits; different thread counts differ by rounding only (the order in which
+// contacts across a boundary between two threads' particles are added), bounded below. A bed of
+// 3,000 particles (above the size below which the DEM runs on one thread), random velocities, 2
+// particle classes or 1, both contact laws, list rebuilds and spatial sorts within the run.
 #define BOOST_TEST_MODULE dem_threads
 #include <boost/test/unit_test.hpp>
 
 #include <cstring>
+#include <limits>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,12 +95,53 @@ BOOST_AUTO_TEST_CASE(same_threads_same_bits) {
   check_same(a, b, "2 threads twice");
 }
 
-BOOST_AUTO_TEST_CASE(one_and_two_threads_same_bits) {
+// Different thread counts differ only in the order in which the contacts across a boundary
+// between two threads' rows are added to their particle j (pair_forces): a rounding difference,
+// which the chaos of a dense bed then amplifies. Measured on this bed (22 Dec 2026): after one
+// step the forces of 1, 2 and 3 threads differ by at most 4.3e-17 of the largest force, after
+// 300 steps the positions by at most 2.4e-15 m; the bounds below leave a factor of 230 and 400.
+// Largest |a - b| over the particles matched by id (a spatial sort may order them differently).
+double max_diff(const ParticleSet& pa, const std::vector<Vec3>& a, const ParticleSet& pb, const std::vector<Vec3>& b) {
+  std::map<std::int64_t, std::size_t> at;
+  for (std::size_t i = 0; i < pb.id.size(); ++i) at[pb.id[i]] = i;
+  double d = 0.0;
+  for (std::size_t i = 0; i < pa.id.size(); ++i) {
+    const auto it = at.find(pa.id[i]);
+    if (it == at.end()) return std::numeric_limits<double>::infinity();
+    d = std::max(d, norm(a[i] - b[it->second]));
+  }
+  return d;
+}
+double max_norm(const std::vector<Vec3>& a) {
+  double d = 0.0;
+  for (const Vec3& v : a) d = std::max(d, norm(v));
+  return d;
+}
+
+BOOST_AUTO_TEST_CASE(other_thread_counts_differ_by_rounding_only) {
   for (const Setup& s : {Setup{ContactModel::hertz_mindlin, 1}, Setup{ContactModel::hertz_mindlin, 2},
                          Setup{ContactModel::linear_spring_dashpot, 1}, Setup{ContactModel::linear_spring_dashpot, 2}}) {
     const std::string what = std::string(contact_model_name(s.model)) + ", " + std::to_string(s.classes) + " class(es)";
-    const ParticleSet one = run_bed(1, s, 300);
-    check_same(one, run_bed(2, s, 300), what + ": 1 thread against 2");
-    if (s.classes == 2 && s.model == ContactModel::hertz_mindlin) check_same(one, run_bed(3, s, 300), what + ": 1 thread against 3");
+    const ParticleSet one1 = run_bed(1, s, 1), one = run_bed(1, s, 300);
+    for (int nt : {2, 3}) {
+      const ParticleSet a1 = run_bed(nt, s, 1), a = run_bed(nt, s, 300);
+      BOOST_TEST_CONTEXT(what << ", 1 thread against " << nt) {
+        BOOST_REQUIRE_EQUAL(one.size(), a.size());
+        const double f1 = max_diff(one1, one1.force, a1, a1.force) / max_norm(one1.force);
+        const double x300 = max_diff(one, one.position, a, a.position);
+        BOOST_TEST_MESSAGE(what << ", " << nt << " threads: force difference after 1 step " << f1
+                                << " of the largest; position difference after 300 steps " << x300 << " m");
+        BOOST_CHECK_LE(f1, 1e-14);
+        BOOST_CHECK_LE(x300, 1e-12);  // 1e-9 of the radius
+      }
+    }
   }
+}
+
+BOOST_AUTO_TEST_CASE(one_thread_is_the_serial_loop) {
+  // With one thread nothing is spilled: two runs, and the result does not depend on how many
+  // threads an earlier run used.
+  const ParticleSet a = run_bed(1, {}, 300);
+  run_bed(3, {}, 10);
+  check_same(a, run_bed(1, {}, 300), "1 thread, before and after a 3-thread run");
 }
