@@ -11,7 +11,7 @@
 #                hotbed from its command line on small inputs (labels cli, bad_input, checkpoint,
 #                without verification, bench, tutorial, interop, paper, long: the bad-input corpus,
 #                the checkpoint and signal tests, scene check, study refusals), the reader unit
-#                tests, and each fuzz harness for HOTBED_FUZZ_SECONDS (default 20) from its seeds.
+#                tests, and each fuzz harness for HOTBED_FUZZ_SECONDS (default 60, as issue 10 asks) from its seeds.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 smoke=0
@@ -44,5 +44,5 @@ regex="^($(IFS='|'; echo "${readers[*]}"))\$"
 ctest --output-on-failure -j"$(nproc)" --timeout 600 -R "$regex" || status=1
 echo "sanitize --smoke: tests under the sanitizers took $(( $(date +%s) - start )) s"
 HOTBED_FUZZ_BUILD="$build" HOTBED_FUZZ_NO_BUILD=1 \
-  bash "$here/scripts/fuzz.sh" "${HOTBED_FUZZ_SECONDS:-20}" || status=1
+  bash "$here/scripts/fuzz.sh" "${HOTBED_FUZZ_SECONDS:-60}" || status=1
 exit "$status"
