@@ -829,8 +829,23 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
 
   // Trends the paper states, measured here.
   Json trends = Json::array();
+  // The value of a time-series column at time t (linear between the samples; NaN outside).
+  auto at_time = [](const Result& r, const std::string& col, double t) {
+    const auto* ts = r.ts.col("time_s");
+    const auto* v = r.ts.col(col);
+    if (!ts || !v || ts->empty() || t < ts->front() - 1e-12 || t > ts->back() + 1e-12) return static_cast<double>(NAN);
+    const auto it = std::lower_bound(ts->begin(), ts->end(), t);
+    const std::size_t k = static_cast<std::size_t>(it - ts->begin());
+    if (k == 0) return (*v)[0];
+    if (k >= ts->size()) return v->back();
+    const double t0 = (*ts)[k - 1], t1 = (*ts)[k];
+    const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    return (1.0 - w) * (*v)[k - 1] + w * (*v)[k];
+  };
+  // series_col: where the runs of a group differ in length, compare that time-series column at
+  // the end of the shortest run instead (equal simulated time), saying so.
   auto trend = [&](const std::string& claim, const std::vector<Result>& rs, const std::function<double(const Result&)>& y, int sign,
-                   bool over_u0) {
+                   bool over_u0, const std::string& series_col = std::string()) {
     Json t = Json::object();
     t["paper"] = claim;
     std::string measured;
@@ -850,6 +865,21 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
         row += (ys.size() > 1 ? " -> " : "") + fmt("%.4g", ys.back());
       }
       if (ys.size() < 2) continue;
+      if (!same_length && !series_col.empty()) {
+        double tc = INFINITY;
+        for (double i : inner)
+          if (const Result* r = over_u0 ? find(rs, o, i) : find(rs, i, o)) tc = std::min(tc, r->end);
+        ys.clear();
+        row = (over_u0 ? "H0/W = " + ar_label(o) : "u0 = " + fmt("%g", o)) + ", at t = " + fmt("%g", tc) + " s (the shortest run's end): ";
+        for (double i : inner) {
+          const Result* r = over_u0 ? find(rs, o, i) : find(rs, i, o);
+          if (!r) continue;
+          ys.push_back(at_time(*r, series_col, tc));
+          row += (ys.size() > 1 ? " -> " : "") + fmt("%.4g", ys.back());
+        }
+        same_length = true;
+        for (double v : ys) same_length = same_length && std::isfinite(v);
+      }
       if (!same_length) {
         measured += (measured.empty() ? "" : "; ") + row + " (runs of different length: not compared)";
         continue;
@@ -865,9 +895,10 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
   };
   trend("mean bed voidage rises (about linearly) with u0", uni, [](const Result& r) { return r.eps_mean; }, +1, true);
   trend("particle temperature standard deviation falls with u0", uni, [](const Result& r) { return r.sigma_T; }, -1, true);
-  trend("particle temperature standard deviation falls with H0/W", uni, [](const Result& r) { return r.sigma_T; }, -1, false);
+  trend("particle temperature standard deviation falls with H0/W", uni, [](const Result& r) { return r.sigma_T; }, -1, false,
+        "T_p_std_K");
   trend("mean particle temperature falls with u0", uni, [](const Result& r) { return r.T_mean; }, -1, true);
-  trend("mean particle temperature rises with H0/W", uni, [](const Result& r) { return r.T_mean; }, +1, false);
+  trend("mean particle temperature rises with H0/W", uni, [](const Result& r) { return r.T_mean; }, +1, false, "T_p_mean_K");
   {
     Json t = Json::object();
     t["paper"] = "dimensionless temperature exceeds 1 at H0/W = 2";
