@@ -150,6 +150,11 @@ Simulation::Simulation(const Scene& scene, const Pipeline& pipeline, std::ostrea
     seconds_[e->name()].fill(0.0);
     for (Stage st : e->stages()) by_stage_[static_cast<int>(st)].push_back(e.get());
   }
+  // The gas step against the gas solver's own limit on the field the first step starts from: the
+  // effects have set the mapped porosity, and with it the inlet's interstitial velocity U / eps,
+  // so this is what the first step would check (and refuse) -- here before it, so that
+  // `hotbed scene check` refuses it as well.
+  if (s.gas) gas::check_gas_time_step(scene, *s.gas->flow);
   if (s.gas && s.gas->energy) {
     const grid::FaceVector flux = s.gas->flow->superficial_velocity();
     s.gas->energy->check_time_step(s.clock.dt, flux, s.gas->eps, &scene);

@@ -89,3 +89,15 @@ foreach(f IN LISTS corpus_files)
                           SKIP_RETURN_CODE 77)  # run_case.sh: a case that cannot run in this build
   endforeach()
 endforeach()
+
+# 3. A gas step that the gas solver refuses on the field its first step starts from (the mapped
+# porosity raises the inlet's interstitial velocity to U / eps) is refused before the run, by
+# `scene check` as by `run`: the small bed of tutorial t17 at 240 DEM steps per gas step (until
+# 22 Dec 2026 `scene check` passed it and `run` refused it inside its first step).
+set(t17_bed ${PROJECT_SOURCE_DIR}/tutorials/t17_substepping/small_bed.toml)
+hotbed_cli_test(bad_gas_step_on_the_mapped_bed_check LABELS cli unit
+  COMMAND scene check ${t17_bed} --set time.dt_gas=2.4e-3 --set time.end=0.1488
+  EXIT_CODE 2 REGEX "time\\.dt_gas.*exceeds the gas convection-diffusion limit.*0\\.002335 s")
+hotbed_cli_test(bad_gas_step_on_the_mapped_bed_run LABELS cli unit
+  COMMAND run ${t17_bed} --set time.dt_gas=2.4e-3 --set time.end=0.1488 --no-files
+  EXIT_CODE 2 REGEX "time\\.dt_gas.*exceeds the gas convection-diffusion limit.*0\\.002335 s")

@@ -75,6 +75,12 @@ namespace {
 // diagnostics between the steps (pressure drop, bed voidage, the reference solution) are left out.
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
+std::string margin3(double x) {  // a margin as the table prints it
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", x);
+  return b;
+}
+
 std::string num(double x) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", x);
@@ -347,7 +353,8 @@ int main(int argc, char** argv) {
                     b.dt_gas, b.limit_name.c_str(), b.margin, b.ratio, b.voidage, b.cpu, b.gas_s, b.dem_s, b.coupling_s,
                     b.allow_unstable ? "  (allow_unstable_dt)" : "");
       else
-        std::printf("  %4ld   %.2e     %-18s  %6.3f   %s%s:\n         %s\n", b.n, b.dt_gas, b.limit_name.c_str(), b.margin,
+        std::printf("  %4ld   %.2e     %-18s  %6s   %s%s:\n         %s\n", b.n, b.dt_gas,
+                    b.before_run ? "-" : b.limit_name.c_str(), b.before_run ? "-" : margin3(b.margin).c_str(),
                     b.before_run ? "refused before the run"
                     : b.simulated > 0 ? ("stopped at t = " + std::to_string(b.simulated).substr(0, 6) + " s").c_str()
                                       : "refused at the first step",
