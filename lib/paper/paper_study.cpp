@@ -862,7 +862,7 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
         if (len >= 0.0 && std::fabs(r->end - len) > 1e-9) same_length = false;
         len = r->end;
         ys.push_back(y(*r));
-        row += (ys.size() > 1 ? " -> " : "") + fmt("%.4g", ys.back());
+        row += (ys.size() > 1 ? " -> " : "") + fmt("%.5g", ys.back());
       }
       if (ys.size() < 2) continue;
       if (!same_length && !series_col.empty()) {
@@ -875,7 +875,7 @@ Json run_study(const Options& opt, std::string& text, bool* failed) {
           const Result* r = over_u0 ? find(rs, o, i) : find(rs, i, o);
           if (!r) continue;
           ys.push_back(at_time(*r, series_col, tc));
-          row += (ys.size() > 1 ? " -> " : "") + fmt("%.4g", ys.back());
+          row += (ys.size() > 1 ? " -> " : "") + fmt("%.5g", ys.back());
         }
         same_length = true;
         for (double v : ys) same_length = same_length && std::isfinite(v);
