@@ -94,8 +94,7 @@ Simulation::Simulation(const Scene& scene, const Pipeline& pipeline, std::ostrea
     const bool g = pipeline.has("gravity");
     s.gas.emplace(gas::grid_from_scene(scene));
     GasPhase& G = *s.gas;
-    G.flow = std::make_unique<gas::GasSolver>(gas::build_gas_solver(scene, g));
-    gas::check_gas_time_step(scene, *G.flow);
+    G.flow = std::make_unique<gas::GasSolver>(gas::build_gas_solver(scene, g));  // its step is checked below, once the effects are set up
     G.density = scene.real("gas.density");
     G.viscosity = scene.real("gas.viscosity");
     G.heat_capacity = scene.real("gas.heat_capacity");
