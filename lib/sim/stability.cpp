@@ -115,7 +115,7 @@ std::vector<StabilityLimit> stability_limits(const Scene& scene, const Pipeline&
     out.push_back(make("gas_flow_start", "time.dt_gas", dt, lim, L.convective, true,
                        "the gas solver's own limit on the initial field before the particles are mapped (porosity 1): " +
                            L.describe(solver.options().convection) +
-                           "; checked again on the mapped porosity (inlet velocity U / eps) before the first step, also by "
+                           "; enforced on the mapped porosity (inlet velocity U / eps) before the first step, also by "
                            "`hotbed scene check`"));
     const bool every = scene.boolean("gas_solver.check_every_step");
     if (in.U > 0.0) {
